@@ -153,6 +153,15 @@ stability:
   end_time: 1.0                  # [s], about the time to steady state
   error_bound: 0.05              # steady L2 error above this: "inaccurate" (unstable)
   seed: 0                        # of the initial disorder
+  # A default scene must sit inside the measured stable region by this factor in each
+  # dimensionless number (sphcore.stability.stability_numbers): courant, fourier,
+  # force_number, compressibility.
+  required_margin: 1.5
+  # The region as measured by the last full study (rule stability_region recomputes it
+  # from the sweeps and records whether it still holds): the largest values at which every
+  # run of the time-step sweeps (courant, fourier: Poiseuille 2x) and of the sound-speed
+  # sweeps (compressibility: cylinder cell at Mach 0.06) was stable in both cases.
+  measured_region: {courant: 0.49, fourier: 0.189, compressibility: 0.0184}
   sweeps:
     time_step_factor: [0.25, 0.5, 1.0, 2.0, 3.0, 4.0]
     mach: [0.01, 0.03, 0.1, 0.2, 0.3, 0.5]
@@ -168,8 +177,8 @@ stability:
     end_time: 0.5                # [s], steady from ~0.22 s; k averaged over the last 40%
     error_bound: 0.1             # |k_SPH / k_FEM - 1| above this: "inaccurate" (unstable)
     sweeps:
-      time_step_factor: [0.5, 1.0, 2.0, 3.0]
-      mach: [0.01, 0.03, 0.1, 0.3]
+      time_step_factor: [0.5, 1.0, 2.0, 3.0, 4.0, 6.0]
+      mach: [0.01, 0.03, 0.045, 0.06, 0.08, 0.1, 0.3]
       reynolds: [1, 3, 10, 30]
       h_over_dx: [1.0, 1.1, 1.3, 1.6]
       disorder: [0.05, 0.1, 0.2]

@@ -261,12 +261,23 @@ properties:
   stability:
     type: object
     additionalProperties: false
-    required: [resolution, end_time, error_bound, seed, sweeps, cylinder]
+    required: [resolution, end_time, error_bound, seed, sweeps, cylinder, required_margin,
+               measured_region]
     properties:
       resolution: {type: integer, minimum: 8, maximum: 200}
       end_time: {$ref: "#/$defs/positive"}
       error_bound: {$ref: "#/$defs/positive"}
       seed: {type: integer, minimum: 0}
+      required_margin: {type: number, minimum: 1}
+      measured_region:
+        type: object
+        additionalProperties: false
+        required: [courant, fourier, compressibility]
+        properties:
+          courant: {$ref: "#/$defs/positive"}
+          fourier: {$ref: "#/$defs/positive"}
+          force_number: {$ref: "#/$defs/positive"}
+          compressibility: {$ref: "#/$defs/positive"}
       sweeps:
         type: object
         additionalProperties: false

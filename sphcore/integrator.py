@@ -21,8 +21,8 @@ import numpy as np
 from numba import njit, prange
 
 from .neighbours import bin_particles, build_verlet_list, max_displacement
-from .physics import (equation_of_state, fluid_rates, pressure_terms, solid_boundary_values,
-                      summation_density)
+from .physics import (PRS_COLUMNS, equation_of_state, fluid_rates, pressure_terms,
+                      solid_boundary_values, summation_density)
 
 STATUS_OK = 0
 STATUS_NONFINITE = 1
@@ -53,8 +53,9 @@ def _drift_predict(pos, vel, rho, acc, drho, xsph, vel_pred, rho_pred, acc_old, 
         vel_pred[i, 1] = vel[i, 1] + dt * acc[i, 1]
         if not use_summation:
             rho_pred[i] = rho[i] + dt * drho[i]
-            prs[i, 0], prs[i, 1], prs[i, 2] = pressure_terms(rho_pred[i], rest_density, p0,
-                                                             gamma, eps1, p_background)
+            (prs[i, 0], prs[i, 1], prs[i, 2], prs[i, 3],
+             prs[i, 4]) = pressure_terms(rho_pred[i], rest_density, p0, gamma, eps1,
+                                         p_background)
         acc_old[i, 0] = acc[i, 0]
         acc_old[i, 1] = acc[i, 1]
         drho_old[i] = drho[i]
@@ -222,4 +223,4 @@ def allocate_state(pos, vel, rho):
     rho = np.ascontiguousarray(rho, dtype=np.float64).copy()
     zeros2 = lambda: np.zeros((n, 2))  # noqa: E731
     return (pos, vel, rho, zeros2(), np.zeros(n), zeros2(), zeros2(), np.zeros(n), zeros2(),
-            np.zeros(n), np.zeros((n, 3)), pos.copy())
+            np.zeros(n), np.zeros((n, PRS_COLUMNS)), pos.copy())

@@ -50,24 +50,30 @@ def _int_power(x, n):
     return result
 
 
+PRS_COLUMNS = 5   # per particle: P, P/rho^2, R, 1/rho, 1/rho^2 (see pressure_terms)
+
+
 @njit(cache=True, inline="always")
 def pressure_terms(rho, rest_density, p0, gamma, eps1, p_background):
-    """(P [Pa], P/rho^2, R) of one particle: what its neighbours read in the pair loop.
+    """(P [Pa], P/rho^2, R, 1/rho, 1/rho^2) of one particle: what its neighbours read in the
+    pair loop (the reciprocals spare the pair loop a division per pair and term).
 
     P includes the background pressure [Pa]: a constant that changes no pressure gradient of
     the continuum but keeps the particle pressures positive, so that neighbours repel
     instead of clumping where the flow lowers the pressure (tensile instability, e.g. in
     wakes and at solid surfaces)."""
     p = pressure(rho, rest_density, p0, gamma) + p_background
-    return p, p / (rho * rho), _stress_coefficient(p, rho, eps1)
+    inv_rho = 1.0 / rho
+    inv_rho2 = inv_rho * inv_rho
+    return p, p * inv_rho2, _stress_coefficient(p, rho, eps1), inv_rho, inv_rho2
 
 
 @njit(cache=True, parallel=True)
 def equation_of_state(rho, prs, n, rest_density, p0, gamma, eps1, p_background):
-    """Fill prs[:, 0] = P [Pa], prs[:, 1] = P/rho^2, prs[:, 2] = R of the first n particles."""
+    """Fill prs[i] = :func:`pressure_terms` of the first n particles."""
     for i in prange(n):
-        prs[i, 0], prs[i, 1], prs[i, 2] = pressure_terms(rho[i], rest_density, p0, gamma, eps1,
-                                                         p_background)
+        (prs[i, 0], prs[i, 1], prs[i, 2], prs[i, 3],
+         prs[i, 4]) = pressure_terms(rho[i], rest_density, p0, gamma, eps1, p_background)
 
 
 @njit(cache=True, parallel=True, fastmath=True)
@@ -92,13 +98,13 @@ def fluid_rates(
     p_b dt / 2 [Pa s] of the transport velocity (0: off), rest_density [kg/m^3]; xsph
     receives the XSPH correction plus the transport-velocity drift [m/s]; stress_exponent is
     an integer, so f^n is a few multiplications rather than a pow call. prs holds, per
-    particle, (P, P/rho^2, R) from :func:`equation_of_state`.
+    particle, :func:`pressure_terms` from :func:`equation_of_state` (for skeleton
+    particles column 4 is 1/rho0^2, see :func:`solid_boundary_values`).
     """
     support2 = (SUPPORT * h) ** 2
     inv_h = 1.0 / h
     norm = norm_2d(h)
     inv_w_dp = 1.0 / w_dp
-    inv_rho0_2 = 1.0 / (rest_density * rest_density)
     for i in prange(n_targets):
         yi = pos[i, 1]
         ui = vel[i, 0]
@@ -107,7 +113,6 @@ def fluid_rates(
         pi_rho2 = prs[i, 1]
         ri = prs[i, 2]
         positive_i = prs[i, 0] > 0.0
-        mui = rhoi * nu
         ax = 0.0
         ay = 0.0
         rate = 0.0
@@ -115,7 +120,8 @@ def fluid_rates(
         sy = 0.0
         tx = 0.0
         ty = 0.0
-        inv_rhoi2 = 1.0 / (rhoi * rhoi)
+        inv_rhoi = prs[i, 3]
+        inv_rhoi2 = prs[i, 4]
         for k in range(nbr_count[i]):
             j = nbr[i, k]
             image = nbr_image[i, k]
@@ -123,12 +129,13 @@ def fluid_rates(
             if r2 >= support2 or r2 == 0.0:
                 continue
             r = math.sqrt(r2)
+            inv_r = 1.0 / r
             uj, vj = ghost_velocity(vel[j, 0], vel[j, 1], image, u_wall_bottom, u_wall_top)
             rhoj = rho[j]
             pj_rho2 = prs[j, 1]
             w, dwdr = w_dw_quintic(r, inv_h, norm)
-            gx = dwdr * dx / r
-            gy = dwdr * dy / r
+            gx = dwdr * inv_r * dx
+            gy = dwdr * inv_r * dy
             uij = ui - uj
             vij = vi - vj
             if j < n_targets:
@@ -146,7 +153,8 @@ def fluid_rates(
                 pterm += rij * _int_power(w * inv_w_dp, stress_exponent)
             ax -= mass * pterm * gx
             ay -= mass * pterm * gy
-            visc = mass * (mui + rhoj * nu) * r * dwdr / (rhoi * rhoj * (r2 + eta2))
+            # (mu_i + mu_j) / (rho_i rho_j) = nu (1/rho_i + 1/rho_j)
+            visc = mass * nu * (inv_rhoi + prs[j, 3]) * r * dwdr / (r2 + eta2)
             ax += visc * uij
             ay += visc * vij
             if use_xsph and j < n_targets:
@@ -154,12 +162,10 @@ def fluid_rates(
                 sx -= fac * uij
                 sy -= fac * vij
             if transport_coef > 0.0:
-                # solid particles sit on the initial lattice at the rest density
-                inv_rhoj2 = 1.0 / (rhoj * rhoj) if j < n_targets else inv_rho0_2
-                tx += (inv_rhoi2 + inv_rhoj2) * gx
-                ty += (inv_rhoi2 + inv_rhoj2) * gy
+                tx += (inv_rhoi2 + prs[j, 4]) * gx
+                ty += (inv_rhoi2 + prs[j, 4]) * gy
             if use_repulsion and j >= n_targets:
-                f = lennard_jones(r, repulsion_strength, repulsion_cutoff, p1, p2) / r
+                f = lennard_jones(r, repulsion_strength, repulsion_cutoff, p1, p2) * inv_r
                 ax += f * dx
                 ay += f * dy
         if use_repulsion:
@@ -216,8 +222,11 @@ def solid_boundary_values(pos, vel, rho, prs, n_fluid, n_total, h, body_x, body_
             vel[w, 0] = 0.0
             vel[w, 1] = 0.0
         rho[w] = density_from_pressure(p - p_background, rest_density, p0, gamma)
-        prs[w, 0], prs[w, 1], prs[w, 2] = pressure_terms(rho[w], rest_density, p0, gamma,
-                                                         eps1, p_background)
+        (prs[w, 0], prs[w, 1], prs[w, 2], prs[w, 3],
+         prs[w, 4]) = pressure_terms(rho[w], rest_density, p0, gamma, eps1, p_background)
+        # the transport velocity sees skeleton particles where they sit, on the initial
+        # lattice at the rest density
+        prs[w, 4] = 1.0 / (rest_density * rest_density)
 
 
 @njit(cache=True, parallel=True)

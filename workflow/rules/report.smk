@@ -24,6 +24,7 @@ rule summary:
         runtime_vs_error="results/benchmark/runtime_vs_error.csv",
         stability="results/stability/channel.json",
         stability_cylinder="results/stability/cylinder.json",
+        stability_region="results/stability/region.json",
     output:
         "results/summary.json",
     log:

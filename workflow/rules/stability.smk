@@ -123,8 +123,48 @@ rule stability_long_run:
         "../scripts/stability_long_run.py"
 
 
+rule stability_region:
+    input:
+        script=workflow.source_path("../scripts/stability_region.py"),
+        channel="results/stability/channel.json",
+        cylinder="results/stability/cylinder.json",
+        image=config["media"]["berea"]["image"],
+    output:
+        "results/stability/region.json",
+    log:
+        "results/logs/stability/region.log",
+    benchmark:
+        "results/benchmarks/stability/region.tsv"
+    conda:
+        "../envs/study.yaml"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    params:
+        # the default scenes are every stage's: their settings are what is checked
+        config={
+            k: config[k]
+            for k in (
+                "fluid",
+                "sph",
+                "schemes",
+                "study_scheme",
+                "run_control",
+                "validation",
+                "cells",
+                "media",
+                "stability",
+            )
+        },
+        code=sph_code("stability.py"),
+    script:
+        "../scripts/stability_region.py"
+
+
 rule stability:
     input:
+        "results/stability/region.json",
         "results/figures/stability_long_run.png",
         "results/stability/channel.json",
         "results/figures/stability_channel.png",

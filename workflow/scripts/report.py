@@ -219,6 +219,30 @@ if stab:
                     + table(["case", "parameter", "value", "class", "reason", "steps",
                              "error", "max density deviation"], rows))
 
+region = summary.get("stability_region")
+if region:
+    numbers = list(region["region"])
+    def bound(k, which):
+        v = region["region"][k][which]
+        return "-" if v is None else num(v, 3)
+    rows = [[label] + [bound(k, which) for k in numbers] + ["", ""]
+            for label, which in (("stable up to", "stable_up_to"),
+                                 ("unstable from", "unstable_from"))]
+    for d in region["defaults"]:
+        rows.append([html.escape(d["scene"])]
+                    + [f"{num(d['numbers'][k], 3)} (x{d['margins'][k]:.2f})"
+                       if k in d["margins"] else num(d["numbers"][k], 3) for k in numbers]
+                    + ["automatic" if d["automatic"] else "fixed",
+                       "yes" if d["margin_met"] else "<b>no</b>"])
+    sections.append(
+        "<h2>Stable region and the defaults</h2><p>The region measured by the time-step and "
+        "sound-speed sweeps, in the dimensionless numbers of an explicit weakly compressible "
+        "run: Courant (c_s + V) dt / h, Fourier nu dt / h^2, force number dt sqrt(|b| / h), "
+        "compressibility max(V^2, nu V / L, |b| L) / c_s^2. Below: every default scene of "
+        "the study, with its margin (stable-up-to over its value) in brackets; required: "
+        f"x{region['required_margin']:g} for the automatic time step and sound speed.</p>"
+        + table(["", *numbers, "time step", "margin met"], rows))
+
 # run time per job, from the Snakemake benchmark files of every job that has run (the report
 # depends on all of them through the summary, so they exist by now)
 bench_files = sorted(Path("results/benchmarks").rglob("*.tsv"))

@@ -46,6 +46,7 @@ summary = {
                                      "max_density_deviation", "error") if k in e}
                   for path in (smk.input.stability, smk.input.stability_cylinder)
                   for e in io.read_json(path)["entries"]],
+    "stability_region": io.read_json(smk.input.stability_region),
 }
 io.write_json(smk.output[0], summary)
 log.info("wrote %s", smk.output[0])

@@ -1,0 +1,66 @@
+"""The measured stable region, and the defaults of every scene inside it."""
+
+import math
+
+import pytest
+
+from sphcore.stability import (default_margins, default_scenes, scene_numbers,
+                               stability_numbers, stable_region)
+
+
+def _entry(case, parameter, stable, **numbers):
+    base = {"courant": 0.25, "fourier": 0.1, "force_number": 0.01, "compressibility": 0.01}
+    base.update(numbers)
+    return {"case": case, "parameter": parameter, "stable": stable, "numbers": base}
+
+
+def test_stability_numbers_of_a_known_run():
+    n = stability_numbers(smoothing_length=2e-5, dt=1e-5, sound_speed=0.1, velocity_scale=0.01,
+                          length_scale=1e-3, viscosity=1e-6, body_force=0.2)
+    assert n["courant"] == pytest.approx(0.11 * 1e-5 / 2e-5)
+    assert n["fourier"] == pytest.approx(1e-6 * 1e-5 / 4e-10)
+    assert n["force_number"] == pytest.approx(1e-5 * math.sqrt(0.2 / 2e-5))
+    assert n["compressibility"] == pytest.approx(2e-4 / 0.01)     # |b| L dominates
+
+
+def test_stable_region_takes_each_number_from_its_sweep_and_the_weakest_case():
+    entries = [
+        _entry("a", "time_step_factor", True, courant=0.25),
+        _entry("a", "time_step_factor", True, courant=0.5),
+        _entry("a", "time_step_factor", False, courant=0.75),
+        _entry("b", "time_step_factor", True, courant=0.75),
+        # a stable run above a failing one does not extend the region of its case
+        _entry("b", "time_step_factor", False, courant=1.0),
+        _entry("b", "time_step_factor", True, courant=1.5),
+        _entry("b", "mach", True, compressibility=0.02),
+        _entry("b", "mach", False, compressibility=0.03),
+        # a sound-speed failure says nothing about the Courant number
+        _entry("a", "mach", False, courant=0.1, compressibility=0.5),
+    ]
+    region = stable_region(entries)
+    assert region["courant"]["per_case"] == {"a": 0.5, "b": 0.75}
+    assert region["courant"]["stable_up_to"] == 0.5
+    assert region["courant"]["unstable_from"] == 0.75
+    assert region["compressibility"]["stable_up_to"] == 0.02
+    assert region["compressibility"]["unstable_from"] == 0.03
+
+
+def test_every_default_scene_is_inside_the_measured_region_with_the_margin(config):
+    """The automatic time step and sound speed of every default scene (channels, cells at
+    every resolution, the media at every body force) sit inside the region the stability
+    study measured, by stability.required_margin; the paper's fixed step at least inside."""
+    measured = config["stability"]["measured_region"]
+    region = {k: {"stable_up_to": v} for k, v in measured.items()}
+    margin = config["stability"]["required_margin"]
+    scenes = default_scenes(config)
+    labels = [s[0] for s in scenes]
+    assert any("cylinder cell 128" in s for s in labels)
+    assert any("media" in s and "0.8" in s for s in labels)
+    for label, scene, scheme, sample, automatic in scenes:
+        margins = default_margins({k: v for k, v in scene_numbers(scene, scheme, sample).items()
+                                   if k in measured}, region)
+        assert set(margins) == set(measured), label
+        least = min(margins, key=margins.get)
+        required = margin if automatic else 1.0
+        assert margins[least] >= required, (
+            f"{label}: {least} margin {margins[least]:.2f} below {required}")
