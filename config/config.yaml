@@ -9,6 +9,9 @@ fluid:
 sph:
   smoothing_length_ratio: 1.1    # h / dx (paper: 1.1, fixed)
   skin_ratio: 0.2                # Verlet-list skin / h; list rebuilt after skin/2 of motion
+  # re-sort fluid particles by cell at each list rebuild, for memory locality; measured
+  # no gain up to 80 x 80 (6,400 particles: the state fits in cache), so off
+  sort_by_cell: false
   viscosity_softening: 0.01      # eta^2 / h^2 in the Morris viscous term (paper: 0.01)
   density: continuity            # continuity (paper) | summation (rho = sum m W)
   equation_of_state:
@@ -94,6 +97,18 @@ benchmark:                        # sphcore.benchmark: Poiseuille channel speed
   threads: [1, 2]
   steps: 2000                    # fixed step count per timed run
   paper_steps: 6000              # the paper's own run length at dt = 1e-4 s (paper scheme)
+  # `snakemake benchmark_peers` (not in the default run): PySPH's Poiseuille example (TVF)
+  # on the same channel, fluid, body force, resolution, h/dx, sound speed and dt as ours,
+  # installed from PyPI into its own environment (.peers/), run side by side in one job
+  peers:
+    pysph_version: "1.0b2"
+    resolution: 40               # particles across the channel
+    threads: [1, 2]
+    steps: 2000                  # per timed throughput run
+    repeats: 3                   # best of
+    end_time: 1.0                # [s] of the accuracy-against-time runs
+    sample_interval: 0.01        # [s] between saved velocity fields
+    error_thresholds: [0.01, 0.006, 0.003]   # steady-profile errors to time (SUMMARY norm)
 
 # Regular periodic cells (paper section 3.1): one centred obstacle, porosity 0.75.
 cells:
@@ -195,6 +210,11 @@ media:
   resolution: 64                 # SPH particles (and Berea pixels) across the cell (paper: 64)
   body_forces: [0.2, 0.4, 0.6, 0.8]   # [N/kg] in x (paper)
   min_throat_spacings: 4.0       # narrowest throat allowed, in lattice spacings
+  # true: start each force of the Darcy sweep from the steady state of the next smaller
+  # one, velocities scaled by the force ratio (the runs of one medium then go one after
+  # another). Off: it reaches the same state but saves nothing, since the steady test needs
+  # its 20-sample window from any start and cold runs are steady at 0.22-0.36 s
+  warm_start: false
   berea:
     image: ../shared/data/berea/berea_400x400x1.vtk   # relative to the project root
     voxel_size: 5.345e-6         # [m] (Imperial College Berea image)

@@ -17,6 +17,7 @@ $defs:
     properties:
       smoothing_length_ratio: {type: number, minimum: 0.8, maximum: 2.0}
       skin_ratio: {type: number, minimum: 0, maximum: 1.0}
+      sort_by_cell: {type: boolean}
       viscosity_softening: {type: number, exclusiveMinimum: 0, maximum: 1.0}
       density: {enum: [continuity, summation]}
       equation_of_state:
@@ -89,7 +90,7 @@ properties:
   sph:
     allOf:
       - {$ref: "#/$defs/sph_common"}
-      - required: [smoothing_length_ratio, skin_ratio, viscosity_softening, density,
+      - required: [smoothing_length_ratio, skin_ratio, sort_by_cell, viscosity_softening, density,
                    equation_of_state,
                    artificial_stress, xsph, transport_velocity, wall_repulsion, time_step,
                    guard]
@@ -162,6 +163,26 @@ properties:
       threads:
         type: array
         items: {type: integer, minimum: 1}
+      peers:
+        type: object
+        additionalProperties: false
+        required: [pysph_version, resolution, threads, steps, repeats, end_time,
+                   sample_interval, error_thresholds]
+        properties:
+          pysph_version: {type: string}
+          resolution: {type: integer, minimum: 8, maximum: 400}
+          threads:
+            type: array
+            minItems: 1
+            items: {type: integer, minimum: 1}
+          steps: {type: integer, minimum: 10}
+          repeats: {type: integer, minimum: 1}
+          end_time: {$ref: "#/$defs/positive"}
+          sample_interval: {$ref: "#/$defs/positive"}
+          error_thresholds:
+            type: array
+            minItems: 1
+            items: {type: number, exclusiveMinimum: 0, maximum: 1}
   cells:
     type: object
     additionalProperties: false
@@ -317,8 +338,9 @@ properties:
     type: object
     additionalProperties: false
     required: [cell_size, porosity, resolution, body_forces, min_throat_spacings, berea,
-               random, run_control, average_time, fem]
+               random, run_control, average_time, fem, warm_start]
     properties:
+      warm_start: {type: boolean}
       cell_size: {$ref: "#/$defs/positive"}
       porosity: {$ref: "#/$defs/fraction"}
       resolution: {type: integer, minimum: 8, maximum: 1024}

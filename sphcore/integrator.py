@@ -115,6 +115,28 @@ def guard_check(pos, vel, rho, n, rest_density, max_density_deviation, max_speed
 
 
 @njit(cache=True)
+def sort_by_cell(state, n, grid):
+    """Permute the first n (fluid) particles of every per-particle array of ``state`` into
+    the order of the cell list just built, so that neighbours in space are neighbours in
+    memory; shear flow scrambles the initial lattice order within a few hundred steps.
+    Solid particles (index n on) never move and keep their order. Particle identity is not
+    kept: every per-particle array is permuted alike, so outputs stay consistent."""
+    cell_particles = grid[4]
+    perm = np.empty(n, np.int64)
+    k = 0
+    for m in range(cell_particles.shape[0]):
+        j = cell_particles[m]
+        if j < n:
+            perm[k] = j
+            k += 1
+    for a in (state[0], state[1], state[3], state[5], state[6], state[8], state[11]):
+        a[:n] = a[perm]
+    for a in (state[2], state[4], state[7], state[9]):
+        a[:n] = a[perm]
+    state[10][:n] = state[10][perm]
+
+
+@njit(cache=True)
 def rebuild_neighbours(pos, pos_at_build, n, geometry, grid):
     """Rebuild the Verlet list of all n particles (fluid and solid) from a fresh cell list;
     return the largest neighbour count."""
@@ -158,7 +180,7 @@ def compute_rates(state, n, n_total, physics, geometry, grid):
 
 @njit(cache=True)
 def advance(n_steps, dt, state, n, n_total, physics, geometry, grid, skin, guard,
-            solid_raster, raster_spacing):
+            solid_raster, raster_spacing, sort_particles):
     """Advance the n fluid particles ``n_steps`` steps of size dt [s]; particles
     n..n_total-1 are fixed solid particles whose boundary values are renewed every step.
 
@@ -186,6 +208,10 @@ def advance(n_steps, dt, state, n, n_total, physics, geometry, grid, skin, guard
                        periodic_x, periodic_y, use_summation)
         if max_displacement(pos, pos_at_build, n, lx, ly, periodic_x, periodic_y) > 0.5 * skin:
             rebuilds += 1
+            if sort_particles:
+                (r_list, ncx, ncy, cell_start, cell_particles, cell_of) = grid[:6]
+                bin_particles(pos, lx, ly, ncx, ncy, cell_start, cell_particles, cell_of)
+                sort_by_cell(state, n, grid)
             if rebuild_neighbours(pos, pos_at_build, n_total, geometry, grid) > max_nbr:
                 return STATUS_NEIGHBOUR_OVERFLOW, step + 1, largest_dev, rebuilds, -1, 0.0
         if use_summation:

@@ -56,22 +56,21 @@ def w_dw_quintic(r, inv_h, norm):
     """(W [1/m^2], dW/dr [1/m^3]) in one pass, sharing the powers of (3-q), (2-q), (1-q).
 
     Takes 1/h [1/m] and the normalisation a_d = norm_2d(h) [1/m^2], hoisted out of pair loops.
+    Branch-free: each piece is max(c - q, 0)^5, zero beyond its range, so the result is
+    exactly zero beyond the support. Once a flow has sheared the initial lattice, the
+    branches of a piecewise evaluation are taken in a different pattern for every particle
+    and mispredicted; computing all three pieces is cheaper.
     """
     q = r * inv_h
-    if q >= 3.0:
-        return 0.0, 0.0
-    t = 3.0 - q
-    t4 = t * t * t * t
-    w = t4 * t
-    d = -5.0 * t4
-    if q < 2.0:
-        t = 2.0 - q
-        t4 = t * t * t * t
-        w -= 6.0 * t4 * t
-        d += 30.0 * t4
-        if q < 1.0:
-            t = 1.0 - q
-            t4 = t * t * t * t
-            w += 15.0 * t4 * t
-            d -= 75.0 * t4
+    t = max(3.0 - q, 0.0)
+    t2 = t * t
+    a4 = t2 * t2
+    t = max(2.0 - q, 0.0)
+    t2 = t * t
+    b4 = t2 * t2
+    t = max(1.0 - q, 0.0)
+    t2 = t * t
+    c4 = t2 * t2
+    w = a4 * max(3.0 - q, 0.0) - 6.0 * b4 * max(2.0 - q, 0.0) + 15.0 * c4 * t
+    d = -5.0 * a4 + 30.0 * b4 - 75.0 * c4
     return norm * w, norm * d * inv_h

@@ -101,7 +101,6 @@ def fluid_rates(
     particle, :func:`pressure_terms` from :func:`equation_of_state` (for skeleton
     particles column 4 is 1/rho0^2, see :func:`solid_boundary_values`).
     """
-    support2 = (SUPPORT * h) ** 2
     inv_h = 1.0 / h
     norm = norm_2d(h)
     inv_w_dp = 1.0 / w_dp
@@ -126,10 +125,10 @@ def fluid_rates(
             j = nbr[i, k]
             image = nbr_image[i, k]
             dx, dy, r2 = pair_separation(pos, i, j, image, lx, ly, periodic_x, periodic_y)
-            if r2 >= support2 or r2 == 0.0:
-                continue
+            # no test of the support: the kernel is exactly zero beyond it, and a branch
+            # per pair would be mispredicted once the lattice is sheared (see kernel.py)
             r = math.sqrt(r2)
-            inv_r = 1.0 / r
+            inv_r = 1.0 / max(r, 1e-300)     # coincident particles: a zero gradient
             uj, vj = ghost_velocity(vel[j, 0], vel[j, 1], image, u_wall_bottom, u_wall_top)
             rhoj = rho[j]
             pj_rho2 = prs[j, 1]
@@ -240,7 +239,6 @@ def summation_density(pos, rho, n, h, mass, lx, ly, periodic_x, periodic_y, nbr,
     """
     inv_h = 1.0 / h
     norm = norm_2d(h)
-    support2 = (SUPPORT * h) ** 2
     self_w = norm * (3.0**5 - 6.0 * 2.0**5 + 15.0)     # W(0)
     for i in prange(n):
         total = self_w
@@ -248,7 +246,6 @@ def summation_density(pos, rho, n, h, mass, lx, ly, periodic_x, periodic_y, nbr,
             j = nbr[i, k]
             _, _, r2 = pair_separation(pos, i, j, nbr_image[i, k], lx, ly, periodic_x,
                                        periodic_y)
-            if r2 < support2:
-                w, _ = w_dw_quintic(math.sqrt(r2), inv_h, norm)
-                total += w
+            w, _ = w_dw_quintic(math.sqrt(r2), inv_h, norm)   # zero beyond the support
+            total += w
         rho[i] = mass * total

@@ -101,6 +101,28 @@ def porous_cell(geometry, resolution, body_force, viscosity, smoothing_length_ra
     return scene
 
 
+def warm_start(scene, positions, velocities, velocity_factor):
+    """Start ``scene`` from an earlier state of the same cell and resolution: particle
+    positions [m] as they were, velocities [m/s] times ``velocity_factor``.
+
+    For a Darcy sweep the factor is the ratio of the body forces: creeping flow is linear in
+    the force, so the scaled steady state of one force is close to the steady state of the
+    next, and only the small inertial and compressibility differences remain to relax.
+    """
+    positions = np.asarray(positions, dtype=float)
+    if positions.shape != scene.positions.shape:
+        raise ValueError(
+            f"{scene.name}: warm start from {positions.shape[0]} particles, but this scene "
+            f"has {scene.n_fluid}; a warm start needs the same medium and resolution")
+    if not (np.isfinite(velocity_factor) and velocity_factor > 0.0):
+        raise ValueError(f"{scene.name}: warm-start velocity factor {velocity_factor} is not "
+                         f"allowed; allowed: a positive finite ratio of body forces")
+    scene.positions = positions.copy()
+    scene.velocities = np.asarray(velocities, dtype=float) * velocity_factor
+    scene.extra["warm_start_factor"] = float(velocity_factor)
+    return scene
+
+
 def interpolate_velocity(positions, velocities, points, geometry, h, lx, ly):
     """Shepard kernel interpolation of u_x [m/s] from fluid particles onto points (n, 2) [m];
     points inside the solid get 0 (the no-slip value), points with no fluid within 3h get 0."""

@@ -70,6 +70,7 @@ class Scheme:
     viscosity: float
     smoothing_length_ratio: float = 1.1
     skin_ratio: float = 0.2
+    sort_by_cell: bool = False          # re-sort fluid particles by cell at list rebuilds
     viscosity_softening: float = 0.01
     gamma: float = 7.0
     sound_speed: float | None = None
@@ -108,6 +109,7 @@ class Scheme:
         return cls(
             rest_density=fluid["density"], viscosity=fluid["kinematic_viscosity"],
             smoothing_length_ratio=sph["smoothing_length_ratio"], skin_ratio=sph["skin_ratio"],
+            sort_by_cell=sph["sort_by_cell"],
             viscosity_softening=sph["viscosity_softening"], gamma=eos["gamma"],
             sound_speed=None if c == "auto" else float(c),
             density_variation=eos["density_variation"],
@@ -413,7 +415,7 @@ class Solver:
             status, done, dev, nreb, culprit, mean_u = integrator.advance(
                 chunk, self.dt, state, n, self.n_total, self.physics, self.geometry,
                 self.grid, self.skin, self.guard, self.solid_raster,
-                float(self.scene.raster_spacing))
+                float(self.scene.raster_spacing), self.scheme.sort_by_cell)
             step += done
             rebuilds += nreb
             largest_dev = max(largest_dev, dev)

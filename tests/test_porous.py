@@ -5,7 +5,7 @@ import pytest
 
 from porescale.geometry import cylinder_cell, square_cell
 from sphcore import integrator, scenes
-from sphcore.porous import porous_cell, porous_flow
+from sphcore.porous import porous_cell, porous_flow, warm_start
 from conftest import rates, study_scheme
 from sphcore.simulation import Control, Solver
 
@@ -118,6 +118,30 @@ def test_mean_velocity_is_linear_in_the_body_force(config):
         record, _, _, _ = porous_flow(scene, geometry, scheme, control, 0.1, 3, 1)
         u.append(record["u_superficial"])
     assert 1.95 < u[1] / u[0] < 2.005
+
+
+def test_warm_start_reaches_the_cold_steady_state(config):
+    # the Darcy sweep's warm start (media.warm_start): b = 0.4 from the steady state of
+    # b = 0.2 with velocities doubled reaches the cold start's mean velocity within the
+    # particle noise (scatter ~0.5% at 24 across), and no later. Not sooner either: the
+    # steady test needs its 20-sample window (0.2 s) from any start, and cold runs at these
+    # forces are steady at 0.22 s, so the warm start saves nothing here (both 0.22 s)
+    geometry = square_cell(0.5e-3)
+    scheme = _scheme(config)
+    control = Control(stop="steady", steady_tolerance=1e-2, max_time=1.0, sample_interval=0.01)
+    runs = {}
+    for label, b, start in (("low", 0.2, None), ("cold", 0.4, None), ("warm", 0.4, "low")):
+        scene = porous_cell(geometry, 24, b, scheme.viscosity, scheme.smoothing_length_ratio)
+        if start:
+            prev = runs[start][1]
+            warm_start(scene, prev.positions, prev.velocities, b / 0.2)
+        runs[label] = porous_flow(scene, geometry, scheme, control, 0.1, 3, 1)[:3:2]
+    cold, warm = runs["cold"][0], runs["warm"][0]
+    assert abs(warm["u_superficial"] / cold["u_superficial"] - 1.0) < 1e-2
+    assert warm["steady_time"] <= cold["steady_time"]
+    with pytest.raises(ValueError, match="same medium and resolution"):
+        warm_start(porous_cell(geometry, 16, 0.2, scheme.viscosity, 1.1),
+                   runs["low"][1].positions, runs["low"][1].velocities, 2.0)
 
 
 @pytest.mark.slow

@@ -252,6 +252,28 @@ def test_verlet_list_run_equals_cell_list_every_step(config):
     assert np.abs(every.positions - verlet.positions).max() < 1e-12 * 1e-3
 
 
+def test_sorting_particles_by_cell_changes_only_their_order(config):
+    # sph.sort_by_cell permutes every per-particle array alike at each list rebuild: the
+    # same particles (matched by position) with the same velocities and densities
+    results = {}
+    for sort in (False, True):
+        scene = scenes.poiseuille_channel(16, 1e-3, 0.02, 1e-6)
+        results[sort] = Solver(scene, _scheme(config, sort_by_cell=sort),
+                               Control(stop="time", end_time=0.1, sample_interval=0.01)).run()
+    plain, moved = results[False], results[True]
+    assert plain.list_rebuilds > 0
+    assert not np.array_equal(plain.positions, moved.positions)   # order did change
+
+    def ordered(r):
+        key = np.lexsort((np.round(r.positions[:, 0] / 1e-9), np.round(r.positions[:, 1] / 1e-9)))
+        return r.positions[key], r.velocities[key], r.densities[key]
+
+    (pa, va, ra), (pb, vb, rb) = ordered(plain), ordered(moved)
+    assert np.abs(pa - pb).max() < 1e-12 * 1e-3
+    assert np.abs(va - vb).max() < 1e-10 * np.abs(va).max()
+    assert np.abs(ra - rb).max() < 1e-10 * ra.max()
+
+
 def test_stability_run_classifies_stable_and_unstable(config):
     from sphcore.stability import run_case
 

@@ -52,6 +52,14 @@ def test_summary_follows_the_contract(study):
             assert key in m["sph"], (name, key)
         assert m["k_rel_diff"] == pytest.approx(m["sph"]["k_darcy"] / m["fem"]["k_darcy"] - 1)
     assert s["media"]["random"]["cylinder_diameter"] > 0
+    # the stable region and where every default scene sits in it
+    region = s["stability_region"]
+    assert set(region["region"]) == {"courant", "fourier", "force_number", "compressibility"}
+    labels = [d["scene"] for d in region["defaults"]]
+    assert any(lbl.startswith("cylinder cell") for lbl in labels)
+    assert any(lbl.startswith("media") for lbl in labels)
+    for d in region["defaults"]:
+        assert set(d["numbers"]) == set(region["region"])
 
 
 def test_report_is_self_contained_and_shows_the_summary_numbers(study):
@@ -78,6 +86,9 @@ def test_report_is_self_contained_and_shows_the_summary_numbers(study):
     for name in ("berea", "random"):
         assert f"{s['media'][name]['sph']['k_darcy']:.5g}" in cells
         assert f"{100 * s['media'][name]['k_rel_diff']:+.2f}%" in cells
+    for d in s["stability_region"]["defaults"]:
+        assert html.unescape(html.escape(d["scene"])) in cells
+        assert f"{d['numbers']['courant']:.3g}" in " ".join(cells)
 
 
 def test_every_figure_has_a_vector_copy(study):

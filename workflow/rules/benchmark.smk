@@ -100,3 +100,79 @@ rule benchmark:
         "results/benchmark/sph_channel.json",
         "results/benchmark/runtime_vs_error.csv",
         "results/figures/runtime_vs_error.png",
+
+
+# Peer comparison (not part of the default target or of CI): PySPH from PyPI in its own
+# environment, then both codes on the same channel in one job.
+rule peer_env_pysph:
+    output:
+        ".peers/pysph-{version}/ready.json",
+    log:
+        "results/logs/peers/pysph_env_{version}.log",
+    conda:
+        "../envs/pysph.yaml"
+    threads: 2
+    resources:
+        mem_mb=2000,
+        runtime=20,
+    shell:
+        "(python3 -m venv .peers/pysph-{wildcards.version} && "
+        ".peers/pysph-{wildcards.version}/bin/pip install 'pysph=={wildcards.version}' && "
+        ".peers/pysph-{wildcards.version}/bin/python -c "
+        "'import json, sys, numpy, pysph; json.dump(dict(pysph=pysph.__version__, "
+        'numpy=numpy.__version__, python=sys.version.split()[0]), open(sys.argv[1], "w"))\' '
+        "{output}) > {log} 2>&1"
+
+
+rule benchmark_peers_pysph:
+    input:
+        script=workflow.source_path("../scripts/benchmark_peers.py"),
+        driver=workflow.source_path("../scripts/peers/pysph_poiseuille.py"),
+        env=".peers/pysph-{0}/ready.json".format(
+            config["benchmark"]["peers"]["pysph_version"]
+        ),
+    output:
+        record="results/peers/pysph_poiseuille.json",
+    log:
+        "results/logs/peers/pysph_poiseuille.log",
+    benchmark:
+        "results/benchmarks/peers/pysph_poiseuille.tsv"
+    conda:
+        "../envs/study.yaml"
+    threads: 2
+    resources:
+        mem_mb=2000,
+        runtime=30,
+    params:
+        peer=config["benchmark"]["peers"],
+        width=VAL["width"],
+        fluid=config["fluid"],
+        sph=sph_scheme(STUDY_SCHEME),
+        body_force=VAL["poiseuille"]["body_force"],
+        code=sph_code("benchmark.py"),
+    script:
+        "../scripts/benchmark_peers.py"
+
+
+rule peers_figure:
+    input:
+        script=workflow.source_path("../scripts/peers_figure.py"),
+        record="results/peers/pysph_poiseuille.json",
+    output:
+        png=report(
+            "results/figures/peers_pysph.png",
+            caption="../report/peers_pysph.rst",
+            category="Benchmark",
+        ),
+        svg="results/figures/peers_pysph.svg",
+    log:
+        "results/logs/peers/figure.log",
+    conda:
+        "../envs/study.yaml"
+    script:
+        "../scripts/peers_figure.py"
+
+
+rule benchmark_peers:
+    input:
+        rules.peers_figure.output,

@@ -52,3 +52,15 @@ def run_control_with(overrides):
     rc = dict(config["run_control"])
     rc.update(overrides)
     return rc
+
+
+def previous_force_state(wildcards):
+    """With media.warm_start, the final particles of the next smaller body force."""
+    forces = sorted(config["media"]["body_forces"])
+    b = float(wildcards.force)
+    smaller = [f for f in forces if f < b]
+    if not config["media"]["warm_start"] or not smaller:
+        return {}
+    return {
+        "previous": f"results/media/{wildcards.medium}/sph_b{smaller[-1]}_particles.npz"
+    }

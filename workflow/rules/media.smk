@@ -113,6 +113,7 @@ rule fem_medium:
 
 rule sph_medium:
     input:
+        unpack(previous_force_state),
         script=workflow.source_path("../scripts/sph_medium.py"),
         geometry="results/media/{medium}/geometry.npz",
     output:
@@ -139,6 +140,9 @@ rule sph_medium:
         scheme_name=STUDY_SCHEME,
         run_control=run_control_with(MED["run_control"]),
         average_time=MED["average_time"],
+        previous_force=lambda w: max(
+            [f for f in MED["body_forces"] if f < float(w.force)], default=None
+        ),
         code=SPH_CODE,
     script:
         "../scripts/sph_medium.py"

@@ -128,7 +128,7 @@ rule stability_region:
         script=workflow.source_path("../scripts/stability_region.py"),
         channel="results/stability/channel.json",
         cylinder="results/stability/cylinder.json",
-        image=config["media"]["berea"]["image"],
+        image=str((PROJECT_ROOT / MED["berea"]["image"]).resolve()),
     output:
         "results/stability/region.json",
     log:

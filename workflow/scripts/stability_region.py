@@ -13,7 +13,11 @@ region = stable_region(entries)
 margin = p.config["stability"]["required_margin"]
 recorded = p.config["stability"]["measured_region"]
 defaults = []
-for label, scene, scheme, sample, automatic in default_scenes(p.config):
+config = dict(p.config)
+# the Berea image as the rule resolved it (the configured path is relative to the project)
+config["media"] = dict(config["media"], berea=dict(config["media"]["berea"],
+                                                   image=smk.input.image))
+for label, scene, scheme, sample, automatic in default_scenes(config):
     numbers = scene_numbers(scene, scheme, sample)
     margins = default_margins(numbers, region)
     inside = all(m >= 1.0 for m in margins.values())
