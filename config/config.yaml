@@ -209,6 +209,9 @@ media:
   porosity: 0.577                # target of both media (paper)
   resolution: 64                 # SPH particles (and Berea pixels) across the cell (paper: 64)
   body_forces: [0.2, 0.4, 0.6, 0.8]   # [N/kg] in x (paper)
+  # SPH also on these finer lattices (particles across) at the first body force, against
+  # the same FEM k; for the Berea model each must be one of berea.fem_rasters
+  check_resolutions: [128]
   min_throat_spacings: 4.0       # narrowest throat allowed, in lattice spacings
   # true: start each force of the Darcy sweep from the steady state of the next smaller
   # one, velocities scaled by the force ratio (the runs of one medium then go one after

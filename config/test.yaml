@@ -60,6 +60,7 @@ media:
   resolution: 32
   berea: {fem_rasters: [64, 128]}
   body_forces: [0.2, 0.4]
+  check_resolutions: [64]
   min_throat_spacings: 3.0
   random: {min_gap_spacings: 3.0, seed: 3}   # seed 0 jams at 32 across with this gap
   run_control: {steady_tolerance: 2.0e-2, max_time: 1.0}

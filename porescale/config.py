@@ -123,6 +123,11 @@ def _semantic_problems(config):
         problems.append(f"media.berea.fem_rasters = {med['berea']['fem_rasters']} is not "
                         f"allowed; allowed: {wanted} (2 and 4 x media.resolution, the "
                         f"ladder the FEM extrapolates with refinement 2)")
+    for r in med["check_resolutions"]:
+        if r not in med["berea"]["fem_rasters"]:
+            problems.append(f"media.check_resolutions contains {r}, which is not allowed; "
+                            f"allowed: values of media.berea.fem_rasters "
+                            f"{med['berea']['fem_rasters']} (the Berea rasters that exist)")
     rep = config["sph"]["wall_repulsion"]
     if rep["p1"] <= rep["p2"]:
         problems.append(f"sph.wall_repulsion.p1 = {rep['p1']} is not allowed; allowed: "

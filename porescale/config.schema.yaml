@@ -338,9 +338,12 @@ properties:
     type: object
     additionalProperties: false
     required: [cell_size, porosity, resolution, body_forces, min_throat_spacings, berea,
-               random, run_control, average_time, fem, warm_start]
+               random, run_control, average_time, fem, warm_start, check_resolutions]
     properties:
       warm_start: {type: boolean}
+      check_resolutions:
+        type: array
+        items: {type: integer, minimum: 8, maximum: 1024}
       cell_size: {$ref: "#/$defs/positive"}
       porosity: {$ref: "#/$defs/fraction"}
       resolution: {type: integer, minimum: 8, maximum: 1024}

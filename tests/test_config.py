@@ -53,6 +53,8 @@ def test_semantic_checks(config):
     assert "study_scheme = 'nope'" in msg
     msg = _bad(config, lambda c: c["validation"].__setitem__("output_times", [0.015]))
     assert "validation.output_times.0 = 0.015" in msg and "sample_interval" in msg
+    msg = _bad(config, lambda c: c["media"].__setitem__("check_resolutions", [96]))
+    assert "media.check_resolutions contains 96" in msg and "fem_rasters" in msg
 
 
 def test_missing_file():

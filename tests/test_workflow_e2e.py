@@ -52,6 +52,11 @@ def test_summary_follows_the_contract(study):
             assert key in m["sph"], (name, key)
         assert m["k_rel_diff"] == pytest.approx(m["sph"]["k_darcy"] / m["fem"]["k_darcy"] - 1)
     assert s["media"]["random"]["cylinder_diameter"] > 0
+    for name in ("berea", "random"):
+        check = s["media"][name]["resolution_check"]
+        assert [c["resolution"] for c in check] == [64]
+        assert check[0]["k_rel_diff"] == pytest.approx(
+            check[0]["k_darcy"] / s["media"][name]["fem"]["k_darcy"] - 1)
     # the stable region and where every default scene sits in it
     region = s["stability_region"]
     assert set(region["region"]) == {"courant", "fourier", "force_number", "compressibility"}
@@ -86,6 +91,9 @@ def test_report_is_self_contained_and_shows_the_summary_numbers(study):
     for name in ("berea", "random"):
         assert f"{s['media'][name]['sph']['k_darcy']:.5g}" in cells
         assert f"{100 * s['media'][name]['k_rel_diff']:+.2f}%" in cells
+    for name in ("berea", "random"):
+        for c in s["media"][name]["resolution_check"]:
+            assert f"{100 * c['k_rel_diff']:+.2f}%" in cells
     for d in s["stability_region"]["defaults"]:
         assert html.unescape(html.escape(d["scene"])) in cells
         assert f"{d['numbers']['courant']:.3g}" in " ".join(cells)

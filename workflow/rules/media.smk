@@ -148,6 +148,48 @@ rule sph_medium:
         "../scripts/sph_medium.py"
 
 
+rule sph_medium_resolution:
+    # the same medium at a finer SPH lattice, at the first body force: for the Berea model the
+    # smoothed field thresholded on that raster (the FEM reference is the smooth iso-line
+    # either way), for the random medium the same discs
+    input:
+        script=workflow.source_path("../scripts/sph_medium.py"),
+        geometry=lambda w: (
+            f"results/media/berea/geometry_n{w.resolution}.npz"
+            if w.medium == "berea"
+            else f"results/media/{w.medium}/geometry.npz"
+        ),
+    output:
+        record="results/media/{medium}/sph_n{resolution}_b{force}.json",
+        history="results/media/{medium}/sph_n{resolution}_b{force}_history.csv",
+        particles="results/media/{medium}/sph_n{resolution}_b{force}_particles.npz",
+    log:
+        "results/logs/media/{medium}_sph_n{resolution}_b{force}.log",
+    benchmark:
+        "results/benchmarks/media/{medium}_sph_n{resolution}_b{force}.tsv"
+    wildcard_constraints:
+        medium="|".join(MEDIA),
+        force=r"[0-9.]+",
+        resolution=r"[0-9]+",
+    conda:
+        "../envs/study.yaml"
+    threads: 2
+    resources:
+        mem_mb=3000,
+        runtime=60,
+    params:
+        resolution=lambda w: int(w.resolution),
+        fluid=config["fluid"],
+        sph=sph_scheme(STUDY_SCHEME),
+        scheme_name=STUDY_SCHEME,
+        run_control=run_control_with(MED["run_control"]),
+        average_time=MED["average_time"],
+        previous_force=None,
+        code=SPH_CODE,
+    script:
+        "../scripts/sph_medium.py"
+
+
 rule darcy_fit:
     input:
         script=workflow.source_path("../scripts/darcy_fit.py"),
@@ -155,6 +197,11 @@ rule darcy_fit:
         fem="results/media/{medium}/fem.json",
         sph=expand(
             "results/media/{{medium}}/sph_b{force}.json", force=MED["body_forces"]
+        ),
+        finer=expand(
+            "results/media/{{medium}}/sph_n{resolution}_b{force}.json",
+            resolution=MED["check_resolutions"],
+            force=MED["body_forces"][0],
         ),
     output:
         record="results/media/{medium}.json",

@@ -58,6 +58,16 @@ record = {
     "k_paper": smk.params.k_paper,
     "throat_spacings": geometry["throat_spacings"],
 }
+# the same medium on finer SPH lattices at the first force, against the same FEM k
+record["resolution_check"] = [
+    {"resolution": r["resolution"], "body_force": r["body_force"], "k_darcy": r["k_darcy"],
+     "k_rel_diff": (r["k_darcy"] - fem["k_darcy"]) / fem["k_darcy"],
+     "steady_time": r["steady_time"], "scatter": r["scatter"], "steps": r["steps"],
+     "wall_s": r["wall_s"]}
+    for r in sorted((io.read_json(p) for p in smk.input.finer), key=lambda r: r["resolution"])]
+for c in record["resolution_check"]:
+    log.info("%s at %d across, b = %g: k = %.5g m^2 (%+.2f%% against FEM)", geometry["medium"],
+             c["resolution"], c["body_force"], c["k_darcy"], 100 * c["k_rel_diff"])
 if geometry["medium"] == "random":
     record.update(cylinder_diameter=geometry["cylinder_diameter"], seed=geometry["seed"],
                   discs=geometry["discs"], target_diameter=geometry["target_diameter"])

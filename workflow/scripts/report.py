@@ -181,6 +181,19 @@ if media:
                  "[m/s]", "k Eq. 11 [m^2]", "k FEM [m^2]", "SPH - FEM",
                  "k FEM, pixel image [m^2]", "SPH - FEM pixels", "k paper [m^2]",
                  "SPH wall [s]", "FEM wall [s]"], rows)
+        + "<p>Resolution check: the same medium on finer SPH lattices at the first body "
+        "force, against the same FEM permeability (the 64-across row is that force's run of "
+        "the sweep).</p>"
+        + table(["medium", "particles across", "b [N/kg]", "k SPH [m^2]", "SPH - FEM",
+                 "steady at [s]", "SPH wall [s]"],
+                [[name, m["sph"]["resolution"], f"{m['body_forces'][0]:g}",
+                  num(m["sph"]["k_per_force"][0], 5),
+                  f"{100 * (m['sph']['k_per_force'][0] / m['fem']['k_darcy'] - 1):+.2f}%",
+                  "-", "-"] for name, m in media.items()]
+                + [[name, c["resolution"], f"{c['body_force']:g}", num(c["k_darcy"], 5),
+                    f"{100 * c['k_rel_diff']:+.2f}%", f"{c['steady_time']:.2f}",
+                    f"{c['wall_s']:.0f}"]
+                   for name, m in media.items() for c in m.get("resolution_check", [])])
         + "".join(figure(figures[n], c) for n, c in
                   (("media_berea", "Berea model, step by step (paper figures 4, 5)"),
                    ("media_random", "random medium (paper figure 6)"),
