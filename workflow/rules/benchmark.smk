@@ -117,6 +117,7 @@ rule peer_env_pysph:
         runtime=20,
     shell:
         "(python3 -m venv .peers/pysph-{wildcards.version} && "
+        ".peers/pysph-{wildcards.version}/bin/pip install --upgrade pip && "
         ".peers/pysph-{wildcards.version}/bin/pip install 'pysph=={wildcards.version}' && "
         ".peers/pysph-{wildcards.version}/bin/python -c "
         "'import json, sys, numpy, pysph; json.dump(dict(pysph=pysph.__version__, "
