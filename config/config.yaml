@@ -187,6 +187,13 @@ stability:
     xsph: [0]
     wall_repulsion: [0]
     long_run: [10]
+  # the time-step sweep on the channel at 80 across, where the viscous limit sets dt: the
+  # Fourier number rises while the Courant number stays below 0.25 (at 20 across and in the
+  # cylinder cell both rise together, and a failure cannot tell which one it was)
+  viscous_check:
+    resolution: 80
+    end_time: 0.2                # [s]
+    time_step_factor: [1.0, 1.5, 2.0, 2.5, 3.0]
   cylinder:                      # the same sweeps on the cylinder cell (cells.cylinder)
     resolution: 32               # particles across the cell
     end_time: 0.5                # [s], steady from ~0.22 s; k averaged over the last 40%

@@ -35,6 +35,7 @@ stability:
     xsph: [0]
     wall_repulsion: [0]
     long_run: [2]
+  viscous_check: {resolution: 24, end_time: 0.02, time_step_factor: [1.0]}
   cylinder:                      # every key listed: unlisted ones would merge from the defaults
     resolution: 16
     end_time: 0.1

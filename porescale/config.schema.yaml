@@ -283,13 +283,24 @@ properties:
     type: object
     additionalProperties: false
     required: [resolution, end_time, error_bound, seed, sweeps, cylinder, required_margin,
-               measured_region]
+               measured_region, viscous_check]
     properties:
       resolution: {type: integer, minimum: 8, maximum: 200}
       end_time: {$ref: "#/$defs/positive"}
       error_bound: {$ref: "#/$defs/positive"}
       seed: {type: integer, minimum: 0}
       required_margin: {type: number, minimum: 1}
+      viscous_check:
+        type: object
+        additionalProperties: false
+        required: [resolution, end_time, time_step_factor]
+        properties:
+          resolution: {type: integer, minimum: 8, maximum: 400}
+          end_time: {$ref: "#/$defs/positive"}
+          time_step_factor:
+            type: array
+            minItems: 1
+            items: {$ref: "#/$defs/positive"}
       measured_region:
         type: object
         additionalProperties: false

@@ -71,7 +71,8 @@ def scene_numbers(scene, scheme, sample_interval):
 def stable_region(entries):
     """The measured stable region, per dimensionless number, from stability entries.
 
-    Each number is read off the sweep that varies it (``SWEEP_OF_NUMBER``). For each case,
+    Each number is read off the sweep that varies it (``SWEEP_OF_NUMBER``); a failed run
+    counts against the numbers it pushed beyond every stable run (see below). For each case,
     ``stable_up_to`` is the largest value such that every run of that sweep at or below it
     was stable; the region's bound is the smallest over the cases (a default must be safe
     in every case measured). ``unstable_from`` is the smallest value at which a run of the
@@ -79,8 +80,21 @@ def stable_region(entries):
     "unstable_from", "per_case": {case: stable_up_to}}}.
     """
     region = {}
+    # a time-step sweep raises Courant, Fourier and force number together, so a failure is
+    # charged to those of its numbers that exceed the largest value at which any run of
+    # the sweep was stable; if none does, to all of them
+    largest_stable = {n: max([e["numbers"][n] for e in entries if e["stable"]
+                              and e["parameter"] == p and "numbers" in e], default=-math.inf)
+                      for n, p in SWEEP_OF_NUMBER.items()}
+
+    def charged(e, number):
+        mine = [n for n, p in SWEEP_OF_NUMBER.items() if p == e["parameter"]]
+        beyond = [n for n in mine if e["numbers"][n] > largest_stable[n]]
+        return number in beyond or not beyond
+
     for number, parameter in SWEEP_OF_NUMBER.items():
-        runs = [e for e in entries if e["parameter"] == parameter and "numbers" in e]
+        runs = [e for e in entries if e["parameter"] == parameter and "numbers" in e
+                and (e["stable"] or charged(e, number))]
         per_case = {}
         for case in sorted({e["case"] for e in runs}):
             bound = None
@@ -134,8 +148,9 @@ def _guarded_run(scene, scheme, control, entry):
 
 
 def run_case(parameter, value, resolution, width, fluid, sph, end_time, error_bound,
-             seed=0, body_force=0.02):
-    """One stability run; returns the ``stability`` entry of SUMMARY.md (plus details)."""
+             seed=0, body_force=0.02, case="poiseuille"):
+    """One stability run; returns the ``stability`` entry of SUMMARY.md (plus details);
+    ``case`` names it (e.g. a second resolution as its own case)."""
     nu = fluid["kinematic_viscosity"]
     scheme = Scheme.from_config(fluid, sph)
     disorder = 0.0
@@ -169,7 +184,7 @@ def run_case(parameter, value, resolution, width, fluid, sph, end_time, error_bo
     if parameter == "time_step_factor":
         steps_cap = int(math.ceil(end_time / scheme.fixed_time_step))
         control.stop, control.steps = "steps", steps_cap
-    entry = {"case": "poiseuille", "parameter": parameter, "value": float(value),
+    entry = {"case": case, "parameter": parameter, "value": float(value),
              "resolution": int(resolution), "body_force": body_force,
              "numbers": scene_numbers(scene, scheme, control.sample_interval)}
     result = _guarded_run(scene, scheme, control, entry)

@@ -45,6 +45,23 @@ def test_stable_region_takes_each_number_from_its_sweep_and_the_weakest_case():
     assert region["compressibility"]["unstable_from"] == 0.03
 
 
+def test_a_failure_is_charged_to_the_numbers_it_pushed_beyond_every_stable_run():
+    entries = [
+        # a viscous-limited case: Fourier up to 0.3 stable at a low Courant number
+        _entry("fine", "time_step_factor", True, courant=0.1, fourier=0.3),
+        _entry("coarse", "time_step_factor", True, courant=0.5, fourier=0.15),
+        # fails at Courant 1.0 (beyond every stable run) with Fourier 0.2 (not beyond)
+        _entry("coarse", "time_step_factor", False, courant=1.0, fourier=0.2),
+    ]
+    region = stable_region(entries)
+    assert region["fourier"]["per_case"] == {"coarse": 0.15, "fine": 0.3}
+    assert region["fourier"]["unstable_from"] is None
+    assert region["courant"]["unstable_from"] == 1.0
+    # without the fine case nothing explains the failure: it counts against both
+    region = stable_region(entries[1:])
+    assert region["fourier"]["unstable_from"] == 0.2
+
+
 def test_every_default_scene_is_inside_the_measured_region_with_the_margin(config):
     """The automatic time step and sound speed of every default scene (channels, cells at
     every resolution, the media at every body force) sit inside the region the stability
