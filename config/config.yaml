@@ -173,10 +173,11 @@ stability:
   # force_number, compressibility.
   required_margin: 1.5
   # The region as measured by the last full study (rule stability_region recomputes it
-  # from the sweeps and records whether it still holds): the largest values at which every
-  # run of the time-step sweeps (courant, fourier: Poiseuille 2x) and of the sound-speed
-  # sweeps (compressibility: cylinder cell at Mach 0.06) was stable in both cases.
-  measured_region: {courant: 0.49, fourier: 0.189, compressibility: 0.0184}
+  # from the sweeps and records whether it still holds): courant from the Poiseuille
+  # channel at 20 across (stable at 2x dt, 0.49; unstable at 3x, 0.74), fourier from the
+  # viscous-limited channel at 80 (stable at 2x, 0.249; unstable at 2.5x, 0.31),
+  # compressibility from the cylinder cell (stable at Mach 0.06, 0.0184; unstable at 0.08)
+  measured_region: {courant: 0.49, fourier: 0.249, compressibility: 0.0184}
   sweeps:
     time_step_factor: [0.25, 0.5, 1.0, 2.0, 3.0, 4.0]
     mach: [0.01, 0.03, 0.1, 0.2, 0.3, 0.5]

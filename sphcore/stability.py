@@ -16,9 +16,7 @@ Parameters (each relative to the default scene):
   long_run          default settings run for value x end_time
 
 Each entry also records the dimensionless numbers of its run (:func:`stability_numbers`), so
-that the region found in one scene can be stated for any other: :func:`stable_region` takes
-them over the time-step and sound-speed sweeps, and :func:`default_margins` says how far a
-default scene sits inside.
+that the region found in one scene can be stated for any other (``sphcore.region``).
 """
 
 import math
@@ -28,12 +26,6 @@ import numpy as np
 from . import analytic, scenes
 from .simulation import (Control, NotSteady, Scheme, SimulationDiverged, Solver,
                          choose_sound_speed, choose_time_step)
-
-
-# the sweep that varies each number (with the automatic step, the sound-speed sweep keeps
-# the Courant number fixed, and the time-step sweep keeps the compressibility fixed)
-SWEEP_OF_NUMBER = {"courant": "time_step_factor", "fourier": "time_step_factor",
-                   "force_number": "time_step_factor", "compressibility": "mach"}
 
 
 def stability_numbers(smoothing_length, dt, sound_speed, velocity_scale, length_scale,
@@ -66,56 +58,6 @@ def scene_numbers(scene, scheme, sample_interval):
     return stability_numbers(scheme.smoothing_length_ratio * scene.spacing, dt, c,
                              scene.velocity_scale, scene.length_scale, scheme.viscosity,
                              math.hypot(*scene.body_force))
-
-
-def stable_region(entries):
-    """The measured stable region, per dimensionless number, from stability entries.
-
-    Each number is read off the sweep that varies it (``SWEEP_OF_NUMBER``); a failed run
-    counts against the numbers it pushed beyond every stable run (see below). For each case,
-    ``stable_up_to`` is the largest value such that every run of that sweep at or below it
-    was stable; the region's bound is the smallest over the cases (a default must be safe
-    in every case measured). ``unstable_from`` is the smallest value at which a run of the
-    sweep was unstable in any case (None if none was). Returns {number: {"stable_up_to",
-    "unstable_from", "per_case": {case: stable_up_to}}}.
-    """
-    region = {}
-    # a time-step sweep raises Courant, Fourier and force number together, so a failure is
-    # charged to those of its numbers that exceed the largest value at which any run of
-    # the sweep was stable; if none does, to all of them
-    largest_stable = {n: max([e["numbers"][n] for e in entries if e["stable"]
-                              and e["parameter"] == p and "numbers" in e], default=-math.inf)
-                      for n, p in SWEEP_OF_NUMBER.items()}
-
-    def charged(e, number):
-        mine = [n for n, p in SWEEP_OF_NUMBER.items() if p == e["parameter"]]
-        beyond = [n for n in mine if e["numbers"][n] > largest_stable[n]]
-        return number in beyond or not beyond
-
-    for number, parameter in SWEEP_OF_NUMBER.items():
-        runs = [e for e in entries if e["parameter"] == parameter and "numbers" in e
-                and (e["stable"] or charged(e, number))]
-        per_case = {}
-        for case in sorted({e["case"] for e in runs}):
-            bound = None
-            for value, stable in sorted((e["numbers"][number], e["stable"]) for e in runs
-                                        if e["case"] == case):
-                if not stable:
-                    break
-                bound = value
-            per_case[case] = bound
-        failing = [e["numbers"][number] for e in runs if not e["stable"]]
-        bounds = [v for v in per_case.values() if v is not None]
-        region[number] = {"stable_up_to": min(bounds) if bounds else None,
-                          "unstable_from": min(failing) if failing else None,
-                          "per_case": per_case}
-    return region
-
-
-def default_margins(numbers, region):
-    """{number: stable_up_to / value} of one scene's numbers (> 1: inside, with margin)."""
-    return {k: (region[k]["stable_up_to"] / v if v > 0 else math.inf)
-            for k, v in numbers.items() if region[k]["stable_up_to"] is not None}
 
 
 def _scene(resolution, width, body_force, viscosity, disorder, seed):
@@ -301,57 +243,3 @@ def run_cell_case(parameter, value, geometry, resolution, fluid, sph, body_force
                                       / (scene.n_fluid * scene.spacing**2
                                          / (scene.lx * scene.ly)))
     return entry
-
-
-def default_scenes(config):
-    """Every scene the study runs with its default settings, as (label, scene, Scheme,
-    sample_interval [s], automatic), automatic meaning the time step and sound speed are the
-    solver's own choice: the validation channels with the study and the paper schemes, the
-    regular cells at each SPH resolution and the Berea medium at each body force.
-
-    The random medium is not built here: the numbers of a porous cell depend on its size,
-    resolution and body force only (:func:`sphcore.porous.porous_cell`), which it shares
-    with the Berea medium.
-    """
-    from porescale import config as cfgmod
-    from porescale import media
-    from .porous import porous_cell
-
-    fluid = config["fluid"]
-    nu = fluid["kinematic_viscosity"]
-    study = cfgmod.scheme(config, config["study_scheme"])
-    sample = config["run_control"]["sample_interval"]
-    out = []
-    v = config["validation"]
-    # the validation runs the paper's scheme (fixed dt) at its own resolution only
-    for name, sph, resolutions in (
-            ("study", study, sorted(set(v["convergence_resolutions"]) | {v["resolution"]})),
-            ("paper", cfgmod.scheme(config, "paper"), [v["resolution"]])):
-        scheme = Scheme.from_config(fluid, sph)
-        for n in resolutions:
-            out.append((f"poiseuille {n} ({name})", scenes.poiseuille_channel(
-                n, v["width"], v["poiseuille"]["body_force"], nu), scheme, sample, name == "study"))
-            out.append((f"couette {n} ({name})", scenes.couette_channel(
-                n, v["width"], v["couette"]["wall_velocity"]), scheme, sample, name == "study"))
-    scheme = Scheme.from_config(fluid, study)
-    cells = config["cells"]
-    cell_sample = cfgmod.deep_merge(config["run_control"],
-                                    cells["sph"]["run_control"])["sample_interval"]
-    for name in ("square", "cylinder"):
-        cell = cfgmod.regular_cell(config, name)
-        for n in cells["sph"]["resolutions"]:
-            out.append((f"{name} cell {n}", porous_cell(
-                cell, n, cells["body_force"], nu, scheme.smoothing_length_ratio), scheme,
-                cell_sample, True))
-    m = config["media"]
-    b = m["berea"]
-    berea, _ = media.berea_model(b["image"], b["voxel_size"], b["window_origin"],
-                                 m["cell_size"], b["smoothing_sigma"], m["porosity"],
-                                 m["resolution"], m["min_throat_spacings"])
-    media_sample = cfgmod.deep_merge(config["run_control"],
-                                     m["run_control"])["sample_interval"]
-    for force in m["body_forces"]:
-        out.append((f"media {m['resolution']} b = {force:g}", porous_cell(
-            berea, m["resolution"], force, nu, scheme.smoothing_length_ratio), scheme,
-            media_sample, True))
-    return out

@@ -4,8 +4,8 @@ import math
 
 import pytest
 
-from sphcore.stability import (default_margins, default_scenes, scene_numbers,
-                               stability_numbers, stable_region)
+from sphcore.region import default_margins, default_scenes, stable_region
+from sphcore.stability import scene_numbers, stability_numbers
 
 
 def _entry(case, parameter, stable, **numbers):
@@ -23,43 +23,50 @@ def test_stability_numbers_of_a_known_run():
     assert n["compressibility"] == pytest.approx(2e-4 / 0.01)     # |b| L dominates
 
 
-def test_stable_region_takes_each_number_from_its_sweep_and_the_weakest_case():
+CRITERIA = {"courant": 0.25, "fourier": 0.125, "force_number": 0.25}
+
+
+def test_stable_region_is_the_edge_of_the_weakest_case_that_failed():
     entries = [
         _entry("a", "time_step_factor", True, courant=0.25),
         _entry("a", "time_step_factor", True, courant=0.5),
         _entry("a", "time_step_factor", False, courant=0.75),
         _entry("b", "time_step_factor", True, courant=0.75),
-        # a stable run above a failing one does not extend the region of its case
+        # a stable run above a failure does not extend the region of its case
         _entry("b", "time_step_factor", False, courant=1.0),
         _entry("b", "time_step_factor", True, courant=1.5),
+        # a case that never failed bounds nothing: it was not pushed to the edge
+        _entry("c", "time_step_factor", True, courant=0.1),
         _entry("b", "mach", True, compressibility=0.02),
         _entry("b", "mach", False, compressibility=0.03),
         # a sound-speed failure says nothing about the Courant number
         _entry("a", "mach", False, courant=0.1, compressibility=0.5),
     ]
-    region = stable_region(entries)
-    assert region["courant"]["per_case"] == {"a": 0.5, "b": 0.75}
-    assert region["courant"]["stable_up_to"] == 0.5
+    region = stable_region(entries, CRITERIA)
+    assert region["courant"]["per_case"]["a"] == {"stable_up_to": 0.5, "first_failure": 0.75}
+    assert region["courant"]["per_case"]["b"] == {"stable_up_to": 0.75, "first_failure": 1.0}
+    assert region["courant"]["stable_up_to"] == 0.5 and region["courant"]["bounded"]
     assert region["courant"]["unstable_from"] == 0.75
     assert region["compressibility"]["stable_up_to"] == 0.02
     assert region["compressibility"]["unstable_from"] == 0.03
 
 
-def test_a_failure_is_charged_to_the_numbers_it_pushed_beyond_every_stable_run():
+def test_a_time_step_failure_is_charged_to_the_criterion_that_set_the_step():
     entries = [
-        # a viscous-limited case: Fourier up to 0.3 stable at a low Courant number
-        _entry("fine", "time_step_factor", True, courant=0.1, fourier=0.3),
+        # viscous-limited (fourier / 0.125 > courant / 0.25): fails on the Fourier number
+        _entry("fine", "time_step_factor", True, courant=0.1, fourier=0.25),
+        _entry("fine", "time_step_factor", False, courant=0.12, fourier=0.31),
+        # Courant-limited: its failure at Fourier 0.2 says nothing about the Fourier number
         _entry("coarse", "time_step_factor", True, courant=0.5, fourier=0.15),
-        # fails at Courant 1.0 (beyond every stable run) with Fourier 0.2 (not beyond)
         _entry("coarse", "time_step_factor", False, courant=1.0, fourier=0.2),
     ]
-    region = stable_region(entries)
-    assert region["fourier"]["per_case"] == {"coarse": 0.15, "fine": 0.3}
-    assert region["fourier"]["unstable_from"] is None
+    region = stable_region(entries, CRITERIA)
+    assert region["fourier"]["stable_up_to"] == 0.25
+    assert region["fourier"]["unstable_from"] == 0.31
+    assert region["courant"]["stable_up_to"] == 0.5
     assert region["courant"]["unstable_from"] == 1.0
-    # without the fine case nothing explains the failure: it counts against both
-    region = stable_region(entries[1:])
-    assert region["fourier"]["unstable_from"] == 0.2
+    # no run failed on the force number: only a lower bound
+    assert not region["force_number"]["bounded"]
 
 
 def test_every_default_scene_is_inside_the_measured_region_with_the_margin(config):

@@ -32,15 +32,15 @@ from porescale.jobs import source_fingerprint
 
 # the solver core; the driver modules below are added only to the jobs that run them, so
 # editing the stability study does not rerun the validation
-SPH_DRIVERS = ("validation.py", "stability.py", "benchmark.py")
+SPH_DRIVERS = ("validation.py", "stability.py", "region.py", "benchmark.py")
 SPH_CORE = source_fingerprint(Path(workflow.basedir) / "sphcore", exclude=SPH_DRIVERS)
 
 
-def sph_code(driver=None):
-    if driver is None:
+def sph_code(*drivers):
+    if not drivers:
         return SPH_CORE
     return SPH_CORE + source_fingerprint(
-        Path(workflow.basedir) / "sphcore", only=(driver,)
+        Path(workflow.basedir) / "sphcore", only=drivers
     )
 
 

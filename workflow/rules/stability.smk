@@ -157,7 +157,7 @@ rule stability_region:
                 "stability",
             )
         },
-        code=sph_code("stability.py"),
+        code=sph_code("stability.py", "region.py"),
     script:
         "../scripts/stability_region.py"
 

@@ -2,14 +2,17 @@
 where every default scene of the study sits inside it."""
 
 from porescale import io, jobs
-from sphcore.stability import default_margins, default_scenes, scene_numbers, stable_region
+from sphcore.region import default_margins, default_scenes, stable_region
+from sphcore.stability import scene_numbers
 
 smk = snakemake  # noqa: F821
 log = jobs.setup_logging(smk.log[0])
 p = smk.params
 entries = [e for path in (smk.input.channel, smk.input.cylinder)
            for e in io.read_json(path)["entries"]]
-region = stable_region(entries)
+ts = p.config["sph"]["time_step"]
+region = stable_region(entries, {"courant": ts["cfl"], "fourier": ts["viscous"],
+                                 "force_number": ts["force"]})
 margin = p.config["stability"]["required_margin"]
 recorded = p.config["stability"]["measured_region"]
 defaults = []

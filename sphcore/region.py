@@ -1,0 +1,125 @@
+"""The stable region of the SPH scheme, and where the study's default scenes sit in it.
+
+Reads the entries of the stability study (``sphcore.stability``), each of which records the
+dimensionless numbers of its run, and states the region in those numbers, so that it
+applies to scenes at other resolutions and forcings than the ones swept.
+"""
+
+import math
+
+from . import scenes
+from .simulation import Scheme
+from .stability import scene_numbers
+
+# the sweep that varies each number (with the automatic step, the sound-speed sweep keeps
+# the Courant number fixed, and the time-step sweep keeps the compressibility fixed)
+SWEEP_OF_NUMBER = {"courant": "time_step_factor", "fourier": "time_step_factor",
+                   "force_number": "time_step_factor", "compressibility": "mach"}
+
+
+def stable_region(entries, criteria):
+    """The measured stable region, per dimensionless number, from stability entries.
+
+    Each number is read off the sweep that varies it (``SWEEP_OF_NUMBER``). A time-step
+    sweep multiplies the automatic step, so it scales the criterion that set that step: a
+    failed run of it is charged to its binding number, the one largest against its factor
+    in ``criteria`` ({"courant": cfl, "fourier": viscous, "force_number": force}, the
+    sph.time_step factors). A sound-speed failure is charged to the compressibility.
+
+    Per case: ``first_failure`` is its smallest charged failure, ``stable_up_to`` its
+    largest stable value below that (or, with no charged failure, its largest stable
+    value, a lower bound only). The region's ``stable_up_to`` is the smallest bound of the
+    cases that did fail (they found the edge; a case that never failed was not pushed far
+    enough to say more); if none failed, the largest stable value of any case, with
+    ``bounded`` False. ``unstable_from`` is the smallest charged failure of any case.
+    """
+    def binding(e):
+        if e["parameter"] != "time_step_factor":
+            return "compressibility"
+        return max(criteria, key=lambda n: e["numbers"][n] / criteria[n])
+
+    region = {}
+    for number, parameter in SWEEP_OF_NUMBER.items():
+        runs = [e for e in entries if e["parameter"] == parameter and "numbers" in e]
+        per_case = {}
+        for case in sorted({e["case"] for e in runs}):
+            mine = [e for e in runs if e["case"] == case]
+            fails = [e["numbers"][number] for e in mine
+                     if not e["stable"] and binding(e) == number]
+            first = min(fails) if fails else None
+            below = [e["numbers"][number] for e in mine if e["stable"]
+                     and (first is None or e["numbers"][number] < first)]
+            per_case[case] = {"stable_up_to": max(below) if below else None,
+                              "first_failure": first}
+        edges = [c["stable_up_to"] for c in per_case.values()
+                 if c["first_failure"] is not None and c["stable_up_to"] is not None]
+        tested = [c["stable_up_to"] for c in per_case.values() if c["stable_up_to"] is not None]
+        failures = [c["first_failure"] for c in per_case.values()
+                    if c["first_failure"] is not None]
+        region[number] = {
+            "stable_up_to": min(edges) if edges else (max(tested) if tested else None),
+            "unstable_from": min(failures) if failures else None,
+            "bounded": bool(edges), "per_case": per_case}
+    return region
+
+
+def default_margins(numbers, region):
+    """{number: stable_up_to / value} of one scene's numbers (> 1: inside, with margin)."""
+    return {k: (region[k]["stable_up_to"] / v if v > 0 else math.inf)
+            for k, v in numbers.items() if region[k]["stable_up_to"] is not None}
+
+
+
+
+def default_scenes(config):
+    """Every scene the study runs with its default settings, as (label, scene, Scheme,
+    sample_interval [s], automatic), automatic meaning the time step and sound speed are the
+    solver's own choice: the validation channels with the study and the paper schemes, the
+    regular cells at each SPH resolution and the Berea medium at each body force.
+
+    The random medium is not built here: the numbers of a porous cell depend on its size,
+    resolution and body force only (:func:`sphcore.porous.porous_cell`), which it shares
+    with the Berea medium.
+    """
+    from porescale import config as cfgmod
+    from porescale import media
+    from .porous import porous_cell
+
+    fluid = config["fluid"]
+    nu = fluid["kinematic_viscosity"]
+    study = cfgmod.scheme(config, config["study_scheme"])
+    sample = config["run_control"]["sample_interval"]
+    out = []
+    v = config["validation"]
+    # the validation runs the paper's scheme (fixed dt) at its own resolution only
+    for name, sph, resolutions in (
+            ("study", study, sorted(set(v["convergence_resolutions"]) | {v["resolution"]})),
+            ("paper", cfgmod.scheme(config, "paper"), [v["resolution"]])):
+        scheme = Scheme.from_config(fluid, sph)
+        for n in resolutions:
+            out.append((f"poiseuille {n} ({name})", scenes.poiseuille_channel(
+                n, v["width"], v["poiseuille"]["body_force"], nu), scheme, sample, name == "study"))
+            out.append((f"couette {n} ({name})", scenes.couette_channel(
+                n, v["width"], v["couette"]["wall_velocity"]), scheme, sample, name == "study"))
+    scheme = Scheme.from_config(fluid, study)
+    cells = config["cells"]
+    cell_sample = cfgmod.deep_merge(config["run_control"],
+                                    cells["sph"]["run_control"])["sample_interval"]
+    for name in ("square", "cylinder"):
+        cell = cfgmod.regular_cell(config, name)
+        for n in cells["sph"]["resolutions"]:
+            out.append((f"{name} cell {n}", porous_cell(
+                cell, n, cells["body_force"], nu, scheme.smoothing_length_ratio), scheme,
+                cell_sample, True))
+    m = config["media"]
+    b = m["berea"]
+    berea, _ = media.berea_model(b["image"], b["voxel_size"], b["window_origin"],
+                                 m["cell_size"], b["smoothing_sigma"], m["porosity"],
+                                 m["resolution"], m["min_throat_spacings"])
+    media_sample = cfgmod.deep_merge(config["run_control"],
+                                     m["run_control"])["sample_interval"]
+    for force in m["body_forces"]:
+        out.append((f"media {m['resolution']} b = {force:g}", porous_cell(
+            berea, m["resolution"], force, nu, scheme.smoothing_length_ratio), scheme,
+            media_sample, True))
+    return out
