@@ -9,7 +9,6 @@ import math
 
 from . import scenes
 from .simulation import Scheme
-from .stability import scene_numbers
 
 # the sweep that varies each number (with the automatic step, the sound-speed sweep keeps
 # the Courant number fixed, and the time-step sweep keeps the compressibility fixed)

@@ -2,10 +2,10 @@
 import numpy as np
 import pytest
 
-from sphcore import integrator, scenes, validation
+from sphcore import scenes, validation
 from sphcore.boundaries import ghost_velocity, lennard_jones
 from sphcore.neighbours import IMAGE_BOTTOM, IMAGE_TOP, image_y
-from sphcore.simulation import (Control, Scheme, SimulationDiverged, Solver, SteadyDetector,
+from sphcore.simulation import (Control, SimulationDiverged, Solver, SteadyDetector,
                                 fit_relaxation, jit_warmup)
 from porescale.config import scheme as scheme_config
 from conftest import rates, study_scheme
