@@ -9,6 +9,7 @@ import math
 
 from . import scenes
 from .simulation import Scheme
+from .stability import scene_numbers
 
 # the sweep that varies each number (with the automatic step, the sound-speed sweep keeps
 # the Courant number fixed, and the time-step sweep keeps the compressibility fixed)
@@ -68,6 +69,22 @@ def default_margins(numbers, region):
             for k, v in numbers.items() if region[k]["stable_up_to"] is not None}
 
 
+
+
+def check_defaults(config, region, required_margin):
+    """Every default scene (:func:`default_scenes`) against ``region`` ({number:
+    {"stable_up_to": ...}}): its numbers, margins (stable_up_to / value), whether it is
+    inside (every margin >= 1) and whether it meets ``required_margin``, which applies to
+    the automatic time step and sound speed (a fixed step need only be inside)."""
+    out = []
+    for label, scene, scheme, sample, automatic in default_scenes(config):
+        numbers = scene_numbers(scene, scheme, sample)
+        margins = default_margins({k: v for k, v in numbers.items() if k in region}, region)
+        least = min(margins.values(), default=math.inf)
+        out.append({"scene": label, "automatic": automatic, "numbers": numbers,
+                    "margins": margins, "inside": least >= 1.0,
+                    "margin_met": least >= (required_margin if automatic else 1.0)})
+    return out
 
 
 def default_scenes(config):

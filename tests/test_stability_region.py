@@ -4,8 +4,8 @@ import math
 
 import pytest
 
-from sphcore.region import default_margins, default_scenes, stable_region
-from sphcore.stability import scene_numbers, stability_numbers
+from sphcore.region import check_defaults, stable_region
+from sphcore.stability import stability_numbers
 
 
 def _entry(case, parameter, stable, **numbers):
@@ -76,15 +76,15 @@ def test_every_default_scene_is_inside_the_measured_region_with_the_margin(confi
     measured = config["stability"]["measured_region"]
     region = {k: {"stable_up_to": v} for k, v in measured.items()}
     margin = config["stability"]["required_margin"]
-    scenes = default_scenes(config)
-    labels = [s[0] for s in scenes]
+    checked = check_defaults(config, region, margin)
+    labels = [d["scene"] for d in checked]
     assert any("cylinder cell 128" in s for s in labels)
     assert any("media" in s and "0.8" in s for s in labels)
-    for label, scene, scheme, sample, automatic in scenes:
-        margins = default_margins({k: v for k, v in scene_numbers(scene, scheme, sample).items()
-                                   if k in measured}, region)
-        assert set(margins) == set(measured), label
-        least = min(margins, key=margins.get)
-        required = margin if automatic else 1.0
-        assert margins[least] >= required, (
-            f"{label}: {least} margin {margins[least]:.2f} below {required}")
+    assert any(not d["automatic"] for d in checked)       # the paper's fixed step
+    for d in checked:
+        assert set(d["margins"]) == set(measured), d["scene"]
+        least = min(d["margins"], key=d["margins"].get)
+        required = margin if d["automatic"] else 1.0
+        assert d["margins"][least] >= required, (
+            f"{d['scene']}: {least} margin {d['margins'][least]:.2f} below {required}")
+        assert d["margin_met"] and d["inside"]

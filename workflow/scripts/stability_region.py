@@ -2,8 +2,7 @@
 where every default scene of the study sits inside it."""
 
 from porescale import io, jobs
-from sphcore.region import default_margins, default_scenes, stable_region
-from sphcore.stability import scene_numbers
+from sphcore.region import check_defaults, stable_region
 
 smk = snakemake  # noqa: F821
 log = jobs.setup_logging(smk.log[0])
@@ -15,21 +14,15 @@ region = stable_region(entries, {"courant": ts["cfl"], "fourier": ts["viscous"],
                                  "force_number": ts["force"]})
 margin = p.config["stability"]["required_margin"]
 recorded = p.config["stability"]["measured_region"]
-defaults = []
 config = dict(p.config)
 # the Berea image as the rule resolved it (the configured path is relative to the project)
 config["media"] = dict(config["media"], berea=dict(config["media"]["berea"],
                                                    image=smk.input.image))
-for label, scene, scheme, sample, automatic in default_scenes(config):
-    numbers = scene_numbers(scene, scheme, sample)
-    margins = default_margins(numbers, region)
-    inside = all(m >= 1.0 for m in margins.values())
-    defaults.append({"scene": label, "automatic": automatic, "numbers": numbers,
-                     "margins": margins, "inside": inside,
-                     "margin_met": inside and (not automatic
-                                               or all(m >= margin for m in margins.values()))})
-    log.info("%s: %s", label, ", ".join(f"{k} {v:.3g} (margin {margins.get(k, float('nan')):.2f})"
-                                         for k, v in numbers.items()))
+defaults = check_defaults(config, region, margin)
+for d in defaults:
+    log.info("%s: %s", d["scene"], ", ".join(
+        f"{k} {v:.3g} (margin {d['margins'].get(k, float('nan')):.2f})"
+        for k, v in d["numbers"].items()))
 # the configured region (what the tests check the defaults against) must not claim more
 # than this study measured
 confirmed = {k: region[k]["stable_up_to"] is not None and v <= region[k]["stable_up_to"]
