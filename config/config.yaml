@@ -42,8 +42,11 @@ sph:
     max_factor: 2.0              # a fixed dt above this x the automatic dt is refused
                                  # (stability study: stable at 2x, unstable at 3x)
     allow_unstable: false        # true: run a fixed dt beyond max_factor anyway
-    cfl: 0.25                    # dt <= cfl h / (c_s + V)
-    viscous: 0.125               # dt <= viscous h^2 / nu
+    # cfl and viscous sit at stability.required_margin (1.5x) inside the stable region the
+    # study measured (Courant <= 0.49, Fourier <= 0.249): 0.3 and 0.15, up from Morris's
+    # 0.25 and 0.125, take 1.2x fewer steps to the same steady state
+    cfl: 0.3                     # dt <= cfl h / (c_s + V)
+    viscous: 0.15                # dt <= viscous h^2 / nu
     force: 0.25                  # dt <= force sqrt(h / |b|)
   guard:
     check_every: 10              # steps between divergence checks
@@ -179,7 +182,8 @@ stability:
   # compressibility from the cylinder cell (stable at Mach 0.06, 0.0184; unstable at 0.08)
   measured_region: {courant: 0.49, fourier: 0.249, compressibility: 0.0184}
   sweeps:
-    time_step_factor: [0.25, 0.5, 1.0, 2.0, 3.0, 4.0]
+    # x the automatic dt; 1.6x puts a point at the Courant number of the recorded bound
+    time_step_factor: [0.25, 0.5, 1.0, 1.6, 2.0, 2.5, 3.0]
     mach: [0.01, 0.03, 0.1, 0.2, 0.3, 0.5]
     reynolds: [1, 3, 10, 30, 100]
     h_over_dx: [1.0, 1.1, 1.2, 1.3, 1.45, 1.6]
@@ -194,13 +198,13 @@ stability:
   viscous_check:
     resolution: 80
     end_time: 0.2                # [s]
-    time_step_factor: [1.0, 1.5, 2.0, 2.5, 3.0]
+    time_step_factor: [1.0, 1.6, 2.0, 2.5]
   cylinder:                      # the same sweeps on the cylinder cell (cells.cylinder)
     resolution: 32               # particles across the cell
     end_time: 0.5                # [s], steady from ~0.22 s; k averaged over the last 40%
     error_bound: 0.1             # |k_SPH / k_FEM - 1| above this: "inaccurate" (unstable)
     sweeps:
-      time_step_factor: [0.5, 1.0, 2.0, 3.0, 4.0, 6.0]
+      time_step_factor: [0.5, 1.0, 2.0, 2.5, 3.0, 4.0]
       mach: [0.01, 0.03, 0.045, 0.06, 0.08, 0.1, 0.3]
       reynolds: [1, 3, 10, 30]
       h_over_dx: [1.0, 1.1, 1.3, 1.6]

@@ -158,24 +158,25 @@ def compute_rates(state, n, n_total, physics, geometry, grid):
     boundary values of the solid particles n..n_total-1; used once at start-up."""
     (pos, vel, rho, acc, drho, xsph, vel_pred, rho_pred, acc_old, drho_old, prs,
      pos_at_build) = state
-    (mass, h, nu, eta2, use_stress, eps1, eps2, stress_exponent, w_dp, use_xsph, eps_xsph,
-     use_repulsion, rep_strength, rep_cutoff, p1, p2, body_x, body_y,
-     rest_density, p0, gamma, p_background, use_summation, transport_coef) = physics
+    (mass, h, nu, eta2, body_x, body_y, rest_density, p0, gamma, eps1, p_background,
+     continuity, stress, xsph_eps, repulsion, transport_coef, mirror_walls) = physics
+    use_summation = continuity is None
     (lx, ly, periodic_x, periodic_y, wall_bottom, wall_top, u_wall_bottom, u_wall_top) = geometry
     nbr, nbr_image, nbr_count = grid[6], grid[7], grid[8]
     if use_summation:
-        summation_density(pos, rho, n, h, mass, lx, ly, periodic_x, periodic_y, nbr,
-                          nbr_image, nbr_count)
-    equation_of_state(rho, prs, n, rest_density, p0, gamma, eps1, p_background)
+        summation_density(pos, rho, prs, n, h, mass, lx, ly, periodic_x, periodic_y,
+                          mirror_walls, nbr, nbr_image, nbr_count, rest_density, p0, gamma,
+                          eps1, p_background)
+    else:
+        equation_of_state(rho, prs, n, rest_density, p0, gamma, eps1, p_background)
     if n_total > n:
         solid_boundary_values(pos, vel, rho, prs, n, n_total, h, body_x, body_y, rest_density,
                               p0, gamma, eps1, p_background, lx, ly, periodic_x, periodic_y,
                               nbr, nbr_count)
-    fluid_rates(pos, vel, rho, prs, n, mass, h, nu, eta2,
-                use_stress, eps1, eps2, stress_exponent, w_dp, use_xsph, eps_xsph,
-                use_repulsion, rep_strength, rep_cutoff, p1, p2, body_x, body_y,
-                transport_coef, rest_density, lx, ly, periodic_x, periodic_y, wall_bottom,
-                wall_top, u_wall_bottom, u_wall_top, nbr, nbr_image, nbr_count, acc, drho, xsph)
+    fluid_rates(pos, vel, rho, prs, n, mass, h, nu, eta2, body_x, body_y,
+                lx, ly, periodic_x, periodic_y, wall_bottom, wall_top,
+                continuity, stress, xsph_eps, repulsion, transport_coef, mirror_walls,
+                nbr, nbr_image, nbr_count, acc, drho, xsph)
 
 
 @njit(cache=True)
@@ -192,9 +193,9 @@ def advance(n_steps, dt, state, n, n_total, physics, geometry, grid, skin, guard
     """
     (pos, vel, rho, acc, drho, xsph, vel_pred, rho_pred, acc_old, drho_old, prs,
      pos_at_build) = state
-    (mass, h, nu, eta2, use_stress, eps1, eps2, stress_exponent, w_dp, use_xsph, eps_xsph,
-     use_repulsion, rep_strength, rep_cutoff, p1, p2, body_x, body_y,
-     rest_density, p0, gamma, p_background, use_summation, transport_coef) = physics
+    (mass, h, nu, eta2, body_x, body_y, rest_density, p0, gamma, eps1, p_background,
+     continuity, stress, xsph_eps, repulsion, transport_coef, mirror_walls) = physics
+    use_summation = continuity is None
     (lx, ly, periodic_x, periodic_y, wall_bottom, wall_top, u_wall_bottom, u_wall_top) = geometry
     nbr, nbr_image, nbr_count = grid[6], grid[7], grid[8]
     max_nbr = nbr.shape[1]
@@ -216,18 +217,17 @@ def advance(n_steps, dt, state, n, n_total, physics, geometry, grid, skin, guard
                 return STATUS_NEIGHBOUR_OVERFLOW, step + 1, largest_dev, rebuilds, -1, 0.0
         if use_summation:
             # density from the new positions replaces the predicted one (and its pressure)
-            summation_density(pos, rho_pred, n, h, mass, lx, ly, periodic_x, periodic_y, nbr,
-                              nbr_image, nbr_count)
-            equation_of_state(rho_pred, prs, n, rest_density, p0, gamma, eps1, p_background)
+            summation_density(pos, rho_pred, prs, n, h, mass, lx, ly, periodic_x, periodic_y,
+                              mirror_walls, nbr, nbr_image, nbr_count, rest_density, p0,
+                              gamma, eps1, p_background)
         if n_total > n:
             solid_boundary_values(pos, vel_pred, rho_pred, prs, n, n_total, h, body_x, body_y,
                                   rest_density, p0, gamma, eps1, p_background, lx, ly,
                                   periodic_x, periodic_y, nbr, nbr_count)
-        fluid_rates(pos, vel_pred, rho_pred, prs, n, mass, h, nu, eta2,
-                    use_stress, eps1, eps2, stress_exponent, w_dp, use_xsph, eps_xsph,
-                    use_repulsion, rep_strength, rep_cutoff, p1, p2, body_x, body_y,
-                    transport_coef, rest_density, lx, ly, periodic_x, periodic_y,
-                    wall_bottom, wall_top, u_wall_bottom, u_wall_top, nbr, nbr_image, nbr_count, acc, drho, xsph)
+        fluid_rates(pos, vel_pred, rho_pred, prs, n, mass, h, nu, eta2, body_x, body_y,
+                    lx, ly, periodic_x, periodic_y, wall_bottom, wall_top,
+                    continuity, stress, xsph_eps, repulsion, transport_coef, mirror_walls,
+                    nbr, nbr_image, nbr_count, acc, drho, xsph)
         sum_mean_u += _correct(vel, rho, rho_pred, acc, drho, acc_old, drho_old, n, dt,
                                use_summation) / n
         if (step + 1) % check_every == 0 or step == n_steps - 1:

@@ -29,8 +29,8 @@ from numba import njit, prange
 
 from .boundaries import ghost_velocity, lennard_jones
 from .eos import density_from_pressure, pressure
-from .kernel import SUPPORT, norm_2d, w_dw_quintic
-from .neighbours import pair_separation
+from .kernel import norm_2d, w_dw_quintic
+from .neighbours import image_y, min_image
 
 
 @njit(cache=True, inline="always")
@@ -76,14 +76,18 @@ def equation_of_state(rho, prs, n, rest_density, p0, gamma, eps1, p_background):
          prs[i, 4]) = pressure_terms(rho[i], rest_density, p0, gamma, eps1, p_background)
 
 
-@njit(cache=True, parallel=True, fastmath=True)
+# fast-math without reassociation ("reassoc"): the pair sums keep their order, which keeps
+# LLVM from vectorising the neighbour loop into gathers. Where no inner loop of its own
+# (f^n of the artificial stress) stopped it, that vectorised loop measured 2.7x slower
+# (1,010 against 375 us per pass at 40 x 40).
+PAIR_LOOP_FASTMATH = {"nnan", "ninf", "nsz", "arcp", "contract", "afn"}
+
+
+@njit(cache=True, parallel=True, fastmath=PAIR_LOOP_FASTMATH)
 def fluid_rates(
-    pos, vel, rho, prs, n_targets, mass, h, nu, eta2,
-    use_stress, eps1, eps2, stress_exponent, w_dp,
-    use_xsph, eps_xsph,
-    use_repulsion, repulsion_strength, repulsion_cutoff, p1, p2,
-    body_x, body_y, transport_coef, rest_density,
-    lx, ly, periodic_x, periodic_y, wall_bottom, wall_top, u_wall_bottom, u_wall_top,
+    pos, vel, rho, prs, n_targets, mass, h, nu, eta2, body_x, body_y,
+    lx, ly, periodic_x, periodic_y, wall_bottom, wall_top,
+    continuity, stress, xsph_eps, repulsion, transport_coef, mirror_walls,
     nbr, nbr_image, nbr_count,
     acc, drho, xsph,
 ):
@@ -94,17 +98,29 @@ def fluid_rates(
     fluid neighbours, and additionally repel fluid closer than the repulsion cutoff.
 
     mass [kg] per particle (uniform), h smoothing length [m], nu kinematic viscosity [m^2/s],
-    eta2 viscosity softening [m^2], body force (body_x, body_y) [N/kg], transport_coef
-    p_b dt / 2 [Pa s] of the transport velocity (0: off), rest_density [kg/m^3]; xsph
-    receives the XSPH correction plus the transport-velocity drift [m/s]; stress_exponent is
-    an integer, so f^n is a few multiplications rather than a pow call. prs holds, per
+    eta2 viscosity softening [m^2], body force (body_x, body_y) [N/kg]. prs holds, per
     particle, :func:`pressure_terms` from :func:`equation_of_state` (for skeleton
     particles column 4 is 1/rho0^2, see :func:`solid_boundary_values`).
+
+    The optional terms are None when switched off, and Numba compiles one version of this
+    loop per combination with the switched-off terms removed (it prunes ``x is None``
+    branches on arguments), so a term that is off costs nothing:
+      continuity      True: fill drho (continuity density); None: drho untouched
+      stress          (eps2, exponent, 1 / W(dp) [m^2]) of the artificial stress; the
+                      integer exponent makes f^n a few multiplications, not a pow call
+      xsph_eps        XSPH coefficient
+      repulsion       (D [m^2/s^2], r0 [m], p1, p2) of the Lennard-Jones repulsion from
+                      walls and skeleton particles
+      transport_coef  p_b dt / 2 [Pa s] of the transport velocity, whose drift is added to
+                      xsph
+      mirror_walls    (U_bottom, U_top) [m/s]: the Verlet list holds mirror images (codes
+                      in nbr_image) with ghost velocities (2 U_wall - u, -v); None in a
+                      scene without walls, whose pair loop never reads an image code
     """
     inv_h = 1.0 / h
     norm = norm_2d(h)
-    inv_w_dp = 1.0 / w_dp
     for i in prange(n_targets):
+        xi = pos[i, 0]
         yi = pos[i, 1]
         ui = vel[i, 0]
         vi = vel[i, 1]
@@ -112,6 +128,8 @@ def fluid_rates(
         pi_rho2 = prs[i, 1]
         ri = prs[i, 2]
         positive_i = prs[i, 0] > 0.0
+        inv_rhoi = prs[i, 3]
+        inv_rhoi2 = prs[i, 4]
         ax = 0.0
         ay = 0.0
         rate = 0.0
@@ -119,67 +137,82 @@ def fluid_rates(
         sy = 0.0
         tx = 0.0
         ty = 0.0
-        inv_rhoi = prs[i, 3]
-        inv_rhoi2 = prs[i, 4]
         for k in range(nbr_count[i]):
             j = nbr[i, k]
-            image = nbr_image[i, k]
-            dx, dy, r2 = pair_separation(pos, i, j, image, lx, ly, periodic_x, periodic_y)
+            uj = vel[j, 0]
+            vj = vel[j, 1]
+            yj = pos[j, 1]
+            if mirror_walls is not None:
+                image = nbr_image[i, k]
+                yj = image_y(yj, image, ly)
+                uj, vj = ghost_velocity(uj, vj, image, mirror_walls[0], mirror_walls[1])
+            dx = min_image(xi - pos[j, 0], lx, periodic_x)
+            dy = min_image(yi - yj, ly, periodic_y)
+            r2 = dx * dx + dy * dy
             # no test of the support: the kernel is exactly zero beyond it, and a branch
             # per pair would be mispredicted once the lattice is sheared (see kernel.py)
             r = math.sqrt(r2)
             inv_r = 1.0 / max(r, 1e-300)     # coincident particles: a zero gradient
-            uj, vj = ghost_velocity(vel[j, 0], vel[j, 1], image, u_wall_bottom, u_wall_top)
-            rhoj = rho[j]
-            pj_rho2 = prs[j, 1]
             w, dwdr = w_dw_quintic(r, inv_h, norm)
             gx = dwdr * inv_r * dx
             gy = dwdr * inv_r * dy
             uij = ui - uj
             vij = vi - vj
-            if j < n_targets:
-                rate += mass * (uij * gx + vij * gy)
-            else:
+            fluid_j = j < n_targets
+            if continuity is not None:
                 # skeleton particles do not move: their mirrored velocity is for the
                 # viscous (no-slip) term only, the divergence sees the true velocity 0
-                rate += mass * (ui * gx + vi * gy)
-            pterm = pi_rho2 + pj_rho2
-            if use_stress:
-                if positive_i and prs[j, 0] > 0.0:
-                    rij = eps2 * (pi_rho2 + pj_rho2)
+                if fluid_j:
+                    rate += mass * (uij * gx + vij * gy)
                 else:
-                    rij = ri + prs[j, 2]
-                pterm += rij * _int_power(w * inv_w_dp, stress_exponent)
+                    rate += mass * (ui * gx + vi * gy)
+            pj_rho2 = prs[j, 1]
+            pterm = pi_rho2 + pj_rho2
+            if stress is not None:
+                # a select, not a branch: the pressure signs of the pair flip at random
+                # where the pressure is near zero, so a branch would be mispredicted
+                rij = ri + prs[j, 2]
+                both_positive = positive_i & (prs[j, 0] > 0.0)
+                rij = stress[0] * pterm if both_positive else rij
+                pterm += rij * _int_power(w * stress[2], stress[1])
             ax -= mass * pterm * gx
             ay -= mass * pterm * gy
             # (mu_i + mu_j) / (rho_i rho_j) = nu (1/rho_i + 1/rho_j)
             visc = mass * nu * (inv_rhoi + prs[j, 3]) * r * dwdr / (r2 + eta2)
             ax += visc * uij
             ay += visc * vij
-            if use_xsph and j < n_targets:
-                fac = eps_xsph * mass * w / (0.5 * (rhoi + rhoj))
-                sx -= fac * uij
-                sy -= fac * vij
-            if transport_coef > 0.0:
+            if xsph_eps is not None:
+                if fluid_j:
+                    fac = xsph_eps * mass * w / (0.5 * (rhoi + rho[j]))
+                    sx -= fac * uij
+                    sy -= fac * vij
+            if transport_coef is not None:
                 tx += (inv_rhoi2 + prs[j, 4]) * gx
                 ty += (inv_rhoi2 + prs[j, 4]) * gy
-            if use_repulsion and j >= n_targets:
-                f = lennard_jones(r, repulsion_strength, repulsion_cutoff, p1, p2) * inv_r
-                ax += f * dx
-                ay += f * dy
-        if use_repulsion:
+            if repulsion is not None:
+                if not fluid_j:
+                    f = lennard_jones(r, repulsion[0], repulsion[1], repulsion[2],
+                                      repulsion[3]) * inv_r
+                    ax += f * dx
+                    ay += f * dy
+        if repulsion is not None:
             if wall_bottom:
-                ay += lennard_jones(yi, repulsion_strength, repulsion_cutoff, p1, p2)
+                ay += lennard_jones(yi, repulsion[0], repulsion[1], repulsion[2], repulsion[3])
             if wall_top:
-                ay -= lennard_jones(ly - yi, repulsion_strength, repulsion_cutoff, p1, p2)
+                ay -= lennard_jones(ly - yi, repulsion[0], repulsion[1], repulsion[2],
+                                    repulsion[3])
         acc[i, 0] = ax + body_x
         acc[i, 1] = ay + body_y
-        drho[i] = rate
-        xsph[i, 0] = sx - transport_coef * mass * tx
-        xsph[i, 1] = sy - transport_coef * mass * ty
+        if continuity is not None:
+            drho[i] = rate
+        if transport_coef is not None:
+            sx -= transport_coef * mass * tx
+            sy -= transport_coef * mass * ty
+        xsph[i, 0] = sx
+        xsph[i, 1] = sy
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, parallel=True, fastmath=True)
 def solid_boundary_values(pos, vel, rho, prs, n_fluid, n_total, h, body_x, body_y,
                           rest_density, p0, gamma, eps1, p_background, lx, ly, periodic_x,
                           periodic_y, nbr, nbr_count):
@@ -190,12 +223,14 @@ def solid_boundary_values(pos, vel, rho, prs, n_fluid, n_total, h, body_x, body_
       P_w  = (sum P_f W + b . sum rho_f (x_w - x_f) W) / sum W    (hydrostatic correction),
       rho_w from the inverse Tait equation of P_w - P_background, clipped at -0.9 P0 to
       keep rho_w > 0.
-    A solid particle with no fluid neighbour gets zero velocity and pressure.
+    A solid particle with no fluid neighbour gets zero velocity and pressure. Solid particles
+    exist only in fully periodic cells, so their lists hold no mirror images.
     """
     inv_h = 1.0 / h
     norm = norm_2d(h)
-    support2 = (SUPPORT * h) ** 2
     for w in prange(n_fluid, n_total):
+        xw = pos[w, 0]
+        yw = pos[w, 1]
         sw = 0.0
         su = 0.0
         sv = 0.0
@@ -204,10 +239,9 @@ def solid_boundary_values(pos, vel, rho, prs, n_fluid, n_total, h, body_x, body_
             f = nbr[w, k]
             if f >= n_fluid:
                 continue
-            dx, dy, r2 = pair_separation(pos, w, f, 0, lx, ly, periodic_x, periodic_y)
-            if r2 >= support2:
-                continue
-            wgt, _ = w_dw_quintic(math.sqrt(r2), inv_h, norm)
+            dx = min_image(xw - pos[f, 0], lx, periodic_x)
+            dy = min_image(yw - pos[f, 1], ly, periodic_y)
+            wgt, _ = w_dw_quintic(math.sqrt(dx * dx + dy * dy), inv_h, norm)  # 0 beyond 3h
             sw += wgt
             su += vel[f, 0] * wgt
             sv += vel[f, 1] * wgt
@@ -228,24 +262,33 @@ def solid_boundary_values(pos, vel, rho, prs, n_fluid, n_total, h, body_x, body_
         prs[w, 4] = 1.0 / (rest_density * rest_density)
 
 
-@njit(cache=True, parallel=True)
-def summation_density(pos, rho, n, h, mass, lx, ly, periodic_x, periodic_y, nbr, nbr_image,
-                      nbr_count):
+@njit(cache=True, parallel=True, fastmath=True)
+def summation_density(pos, rho, prs, n, h, mass, lx, ly, periodic_x, periodic_y, mirror_walls,
+                      nbr, nbr_image, nbr_count, rest_density, p0, gamma, eps1, p_background):
     """rho_i = sum_j m W_ij [kg/m^3] over all neighbours (fluid, solid and wall images) and
-    the particle itself, for the first n particles.
+    the particle itself, for the first n particles, and prs[i] = :func:`pressure_terms` of
+    the new density (in the same pass: the pressure needs nothing else).
 
     Depends on positions only, so it cannot drift; the skeleton particles and the mirror
-    images complete the kernel support at solid surfaces and walls.
+    images complete the kernel support at solid surfaces and walls. mirror_walls is None
+    in a scene without walls (see :func:`fluid_rates`).
     """
     inv_h = 1.0 / h
     norm = norm_2d(h)
     self_w = norm * (3.0**5 - 6.0 * 2.0**5 + 15.0)     # W(0)
     for i in prange(n):
+        xi = pos[i, 0]
+        yi = pos[i, 1]
         total = self_w
         for k in range(nbr_count[i]):
             j = nbr[i, k]
-            _, _, r2 = pair_separation(pos, i, j, nbr_image[i, k], lx, ly, periodic_x,
-                                       periodic_y)
-            w, _ = w_dw_quintic(math.sqrt(r2), inv_h, norm)   # zero beyond the support
+            yj = pos[j, 1]
+            if mirror_walls is not None:
+                yj = image_y(yj, nbr_image[i, k], ly)
+            dx = min_image(xi - pos[j, 0], lx, periodic_x)
+            dy = min_image(yi - yj, ly, periodic_y)
+            w, _ = w_dw_quintic(math.sqrt(dx * dx + dy * dy), inv_h, norm)  # 0 beyond 3h
             total += w
         rho[i] = mass * total
+        (prs[i, 0], prs[i, 1], prs[i, 2], prs[i, 3],
+         prs[i, 4]) = pressure_terms(rho[i], rest_density, p0, gamma, eps1, p_background)

@@ -338,20 +338,26 @@ class Solver:
         mass = scheme.rest_density * dx * dx
         p0 = reference_pressure(self.sound_speed, scheme.rest_density, scheme.gamma)
         v_scale = max(scene.velocity_scale, 1e-30)
+        # switched-off terms are None: Numba compiles the pair loop without them
+        # (see physics.fluid_rates)
         self.physics = (
             float(mass), float(h), float(scheme.viscosity),
             float(scheme.viscosity_softening * h * h),
-            bool(scheme.artificial_stress), float(scheme.eps1), float(scheme.eps2),
-            int(scheme.stress_exponent), float(w_quintic(dx, h)),
-            bool(scheme.xsph), float(scheme.xsph_eps),
-            bool(scheme.wall_repulsion), float(scheme.repulsion_strength * v_scale**2),
-            float(scheme.repulsion_cutoff_ratio * dx), float(scheme.repulsion_p1),
-            float(scheme.repulsion_p2),
             float(scene.body_force[0]), float(scene.body_force[1]),
             float(scheme.rest_density), float(p0), float(scheme.gamma),
-            float(scheme.background_pressure * p0), bool(scheme.density == "summation"),
+            float(scheme.eps1 if scheme.artificial_stress else 0.0),
+            float(scheme.background_pressure * p0),
+            None if scheme.density == "summation" else True,
+            (float(scheme.eps2), int(scheme.stress_exponent), float(1.0 / w_quintic(dx, h)))
+            if scheme.artificial_stress else None,
+            float(scheme.xsph_eps) if scheme.xsph else None,
+            (float(scheme.repulsion_strength * v_scale**2),
+             float(scheme.repulsion_cutoff_ratio * dx), float(scheme.repulsion_p1),
+             float(scheme.repulsion_p2)) if scheme.wall_repulsion else None,
             float(0.5 * self.dt * scheme.transport_pressure * scheme.rest_density
-                  * self.sound_speed**2 if scheme.transport_velocity else 0.0),
+                  * self.sound_speed**2) if scheme.transport_velocity else None,
+            (float(scene.u_wall_bottom), float(scene.u_wall_top))
+            if (scene.wall_bottom or scene.wall_top) else None,
         )
         self.geometry = (float(scene.lx), float(scene.ly), bool(scene.periodic_x),
                          bool(scene.periodic_y), bool(scene.wall_bottom), bool(scene.wall_top),
@@ -468,8 +474,14 @@ def run(scene, scheme, control):
     return Solver(scene, scheme, control).run()
 
 
-def jit_warmup():
-    """Compile (or load from cache) every kernel on a tiny channel; return seconds taken."""
+def jit_warmup(*schemes):
+    """Compile (or load from cache) every kernel on a tiny channel and a tiny cell, for the
+    default :class:`Scheme` and each given scheme; return seconds taken.
+
+    The pair loops are compiled once per combination of switched-on terms (see
+    ``physics.fluid_rates``), so a job passes the scheme it runs: then the run's wall time
+    holds no compilation.
+    """
     from .scenes import poiseuille_channel
 
     from porescale.geometry import cylinder_cell
@@ -477,14 +489,14 @@ def jit_warmup():
     from .porous import porous_cell
 
     start = time.perf_counter()
-    scheme = Scheme(rest_density=1000.0, viscosity=1.0e-6)
     control = Control(stop="steps", steps=2, sample_interval=1.0e-3)
     quiet = log.level
     log.setLevel(logging.WARNING)
     try:
-        for scene in (poiseuille_channel(12, 1.0e-3, 0.02, 1.0e-6),
-                      porous_cell(cylinder_cell(0.5e-3), 12, 0.2, 1.0e-6, 1.1)):
-            Solver(scene, scheme, control).run()
+        for scheme in (Scheme(rest_density=1000.0, viscosity=1.0e-6),) + schemes:
+            for scene in (poiseuille_channel(12, 1.0e-3, 0.02, 1.0e-6),
+                          porous_cell(cylinder_cell(0.5e-3), 12, 0.2, 1.0e-6, 1.1)):
+                Solver(scene, scheme, control).run()
     finally:
         log.setLevel(quiet)
     return time.perf_counter() - start

@@ -73,7 +73,7 @@ def run_pysph(steps, output_every, threads, tag):
     return d
 
 
-compile_s = jit_warmup()
+compile_s = jit_warmup(Scheme.from_config(fluid, p.sph))
 log.info("ours: JIT compile or cache load %.2f s; c_s = %.4g m/s, dt = %.4g s (%s-limited)",
          compile_s, c, dt, min(limits, key=limits.get))
 # PySPH compiles its generated Cython on first use of a configuration; a short untimed run

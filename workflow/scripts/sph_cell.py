@@ -27,9 +27,9 @@ except media.MediumError as err:
     sys.exit(1)
 log.info("%s: narrowest gap %.1f lattice spacings at %d across", cell.name, throat,
          resolution)
-compile_s = jit_warmup()
-log.info("JIT compile / cache load: %.2f s; %d threads", compile_s, threads)
 scheme = Scheme.from_config(p.fluid, p.sph)
+compile_s = jit_warmup(scheme)
+log.info("JIT compile / cache load: %.2f s; %d threads", compile_s, threads)
 scene = porous_cell(cell, resolution, p.body_force, scheme.viscosity,
                     scheme.smoothing_length_ratio)
 log.info("%s: %d fluid + %d solid particles (%d deep solid dropped), lattice porosity %.5f "

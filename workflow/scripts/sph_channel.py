@@ -5,7 +5,7 @@ import sys
 import pandas as pd
 
 from porescale import io, jobs
-from sphcore.simulation import NotSteady, SimulationDiverged, jit_warmup
+from sphcore.simulation import NotSteady, Scheme, SimulationDiverged, jit_warmup
 from sphcore.validation import run_channel
 
 smk = snakemake  # noqa: F821  (injected by Snakemake)
@@ -14,7 +14,7 @@ threads = jobs.set_threads(smk.threads)
 p = smk.params
 flow, scheme, resolution = smk.wildcards.flow, smk.wildcards.scheme, int(smk.wildcards.resolution)
 
-compile_s = jit_warmup()
+compile_s = jit_warmup(Scheme.from_config(p.fluid, p.sph))
 log.info("JIT compile / cache load: %.2f s; %d threads", compile_s, threads)
 try:
     record, profiles, history = run_channel(flow, resolution, p.width, p.fluid, p.sph,

@@ -17,9 +17,9 @@ p = smk.params
 cell = media.load_medium(smk.input.geometry)
 body_force = float(smk.wildcards.force)
 
-compile_s = jit_warmup()
-log.info("JIT compile / cache load: %.2f s; %d threads", compile_s, threads)
 scheme = Scheme.from_config(p.fluid, p.sph)
+compile_s = jit_warmup(scheme)
+log.info("JIT compile / cache load: %.2f s; %d threads", compile_s, threads)
 scene = porous_cell(cell, p.resolution, body_force, scheme.viscosity,
                     scheme.smoothing_length_ratio)
 if "previous" in smk.input.keys():

@@ -5,7 +5,7 @@ import pandas as pd
 
 from porescale import io, jobs
 from porescale.config import regular_cell
-from sphcore.simulation import jit_warmup
+from sphcore.simulation import Scheme, jit_warmup
 from sphcore.stability import run_cell_case
 
 smk = snakemake  # noqa: F821
@@ -15,7 +15,7 @@ p = smk.params
 st = p.stability
 fem = io.read_json(smk.input.fem)
 cell = regular_cell({"cells": p.geometry}, "cylinder")
-jit_warmup()
+jit_warmup(Scheme.from_config(p.fluid, p.sph))   # the unperturbed scheme; sweeps compile their own
 entries = []
 for parameter, values in st["sweeps"].items():
     for value in values:

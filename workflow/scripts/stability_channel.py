@@ -3,7 +3,7 @@
 import pandas as pd
 
 from porescale import io, jobs
-from sphcore.simulation import jit_warmup
+from sphcore.simulation import Scheme, jit_warmup
 from sphcore.stability import run_case
 
 smk = snakemake  # noqa: F821
@@ -11,7 +11,7 @@ log = jobs.setup_logging(smk.log[0])
 jobs.set_threads(smk.threads)
 p = smk.params
 st = p.stability
-jit_warmup()
+jit_warmup(Scheme.from_config(p.fluid, p.sph))   # the unperturbed scheme; sweeps compile their own
 entries = []
 for parameter, values in st["sweeps"].items():
     for value in values:
