@@ -120,7 +120,8 @@ def sort_by_cell(state, n, grid):
     the order of the cell list just built, so that neighbours in space are neighbours in
     memory; shear flow scrambles the initial lattice order within a few hundred steps.
     Solid particles (index n on) never move and keep their order. Particle identity is not
-    kept: every per-particle array is permuted alike, so outputs stay consistent."""
+    kept: every per-particle array is permuted alike, so outputs stay consistent. The cell
+    list is relabelled to the new indices, so it stays valid without binning again."""
     cell_particles = grid[4]
     perm = np.empty(n, np.int64)
     k = 0
@@ -128,6 +129,7 @@ def sort_by_cell(state, n, grid):
         j = cell_particles[m]
         if j < n:
             perm[k] = j
+            cell_particles[m] = k
             k += 1
     for a in (state[0], state[1], state[3], state[5], state[6], state[8], state[11]):
         a[:n] = a[perm]
@@ -137,12 +139,13 @@ def sort_by_cell(state, n, grid):
 
 
 @njit(cache=True)
-def rebuild_neighbours(pos, pos_at_build, n, geometry, grid):
-    """Rebuild the Verlet list of all n particles (fluid and solid) from a fresh cell list;
-    return the largest neighbour count."""
+def rebuild_neighbours(pos, pos_at_build, n, geometry, grid, binned=False):
+    """Rebuild the Verlet list of all n particles (fluid and solid) from a fresh cell list
+    (or from the one in ``grid`` if ``binned``); return the largest neighbour count."""
     (lx, ly, periodic_x, periodic_y, wall_bottom, wall_top, u_wall_bottom, u_wall_top) = geometry
     (r_list, ncx, ncy, cell_start, cell_particles, cell_of, nbr, nbr_image, nbr_count) = grid
-    bin_particles(pos, lx, ly, ncx, ncy, cell_start, cell_particles, cell_of)
+    if not binned:
+        bin_particles(pos, lx, ly, ncx, ncy, cell_start, cell_particles, cell_of)
     largest = build_verlet_list(pos, n, lx, ly, periodic_x, periodic_y, wall_bottom, wall_top,
                                 r_list, ncx, ncy, cell_start, cell_particles,
                                 nbr, nbr_image, nbr_count)
@@ -213,7 +216,8 @@ def advance(n_steps, dt, state, n, n_total, physics, geometry, grid, skin, guard
                 (r_list, ncx, ncy, cell_start, cell_particles, cell_of) = grid[:6]
                 bin_particles(pos, lx, ly, ncx, ncy, cell_start, cell_particles, cell_of)
                 sort_by_cell(state, n, grid)
-            if rebuild_neighbours(pos, pos_at_build, n_total, geometry, grid) > max_nbr:
+            if rebuild_neighbours(pos, pos_at_build, n_total, geometry, grid,
+                                  sort_particles) > max_nbr:
                 return STATUS_NEIGHBOUR_OVERFLOW, step + 1, largest_dev, rebuilds, -1, 0.0
         if use_summation:
             # density from the new positions replaces the predicted one (and its pressure)
