@@ -36,6 +36,16 @@ sph:
     cutoff_ratio: 0.5            # r0 / dx (the first particle row sits at dx/2 from a wall)
     p1: 12
     p2: 4
+  # no-slip at solid skeletons: adami (Adami et al. 2012: a solid particle takes minus the
+  # Shepard average of its fluid neighbours' velocity, the surface half-way) or distance
+  # (that average extrapolated through zero at the true surface to the particle's depth)
+  no_slip:
+    mode: adami
+    # cap of the extrapolation ratio d_solid / d_fluid: on a flat face the three solid
+    # layers have 0.89, 3.0 and 5.0 (the deeper ones see only the first fluid rows, at the
+    # kernel's edge); round the cylinder some of the deepest reach the cap
+    max_ratio: 6.0
+    min_distance: 0.25           # fluid distances to the surface below this x dx count as it
   time_step:
     mode: auto                   # auto: min of the criteria below; fixed: use `fixed`
     fixed: 1.0e-4                # [s] (paper: 1e-4)
@@ -82,6 +92,10 @@ schemes:
     # both run to steady state and their permeability is within 1.3% of the FEM. In the
     # channels it changes nothing (Poiseuille 40 x 40: 0.1160% -> 0.1155%)
     transport_velocity: {enabled: true}
+    # the no-slip extrapolated to the true surface: the cylinder cell's permeability against
+    # FEM went -1.73% -> +0.44% (32 across) and -0.91% -> -0.26% (64); the square's, whose
+    # faces lie on the lattice, +3.97% -> +4.27% and +1.30% -> +1.50%
+    no_slip: {mode: distance}
 study_scheme: corrected
 
 validation:

@@ -60,6 +60,13 @@ $defs:
           cutoff_ratio: {type: number, exclusiveMinimum: 0, maximum: 1.0}
           p1: {type: number, exclusiveMinimum: 0}
           p2: {type: number, exclusiveMinimum: 0}
+      no_slip:
+        type: object
+        additionalProperties: false
+        properties:
+          mode: {enum: [adami, distance]}
+          max_ratio: {type: number, minimum: 1, maximum: 10}
+          min_distance: {type: number, exclusiveMinimum: 0, maximum: 1}
       time_step:
         type: object
         additionalProperties: false
@@ -92,8 +99,8 @@ properties:
       - {$ref: "#/$defs/sph_common"}
       - required: [smoothing_length_ratio, skin_ratio, sort_by_cell, viscosity_softening, density,
                    equation_of_state,
-                   artificial_stress, xsph, transport_velocity, wall_repulsion, time_step,
-                   guard]
+                   artificial_stress, xsph, transport_velocity, wall_repulsion, no_slip,
+                   time_step, guard]
         properties:
           equation_of_state: {required: [gamma, sound_speed, density_variation,
                                          background_pressure]}
@@ -101,6 +108,7 @@ properties:
           xsph: {required: [enabled, eps]}
           transport_velocity: {required: [enabled, background_pressure]}
           wall_repulsion: {required: [enabled, strength, cutoff_ratio, p1, p2]}
+          no_slip: {required: [mode, max_ratio, min_distance]}
           time_step: {required: [mode, fixed, max_factor, allow_unstable, cfl, viscous, force]}
           guard: {required: [check_every, max_density_deviation, max_mach]}
   run_control:

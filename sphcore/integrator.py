@@ -162,7 +162,7 @@ def compute_rates(state, n, n_total, physics, geometry, grid):
     (pos, vel, rho, acc, drho, xsph, vel_pred, rho_pred, acc_old, drho_old, prs,
      pos_at_build) = state
     (mass, h, nu, eta2, body_x, body_y, rest_density, p0, gamma, eps1, p_background,
-     continuity, stress, xsph_eps, repulsion, transport_coef, mirror_walls) = physics
+     continuity, stress, xsph_eps, repulsion, transport_coef, mirror_walls, surface) = physics
     use_summation = continuity is None
     (lx, ly, periodic_x, periodic_y, wall_bottom, wall_top, u_wall_bottom, u_wall_top) = geometry
     nbr, nbr_image, nbr_count = grid[6], grid[7], grid[8]
@@ -175,7 +175,7 @@ def compute_rates(state, n, n_total, physics, geometry, grid):
     if n_total > n:
         solid_boundary_values(pos, vel, rho, prs, n, n_total, h, body_x, body_y, rest_density,
                               p0, gamma, eps1, p_background, lx, ly, periodic_x, periodic_y,
-                              nbr, nbr_count)
+                              nbr, nbr_count, surface)
     fluid_rates(pos, vel, rho, prs, n, mass, h, nu, eta2, body_x, body_y,
                 lx, ly, periodic_x, periodic_y, wall_bottom, wall_top,
                 continuity, stress, xsph_eps, repulsion, transport_coef, mirror_walls,
@@ -197,7 +197,7 @@ def advance(n_steps, dt, state, n, n_total, physics, geometry, grid, skin, guard
     (pos, vel, rho, acc, drho, xsph, vel_pred, rho_pred, acc_old, drho_old, prs,
      pos_at_build) = state
     (mass, h, nu, eta2, body_x, body_y, rest_density, p0, gamma, eps1, p_background,
-     continuity, stress, xsph_eps, repulsion, transport_coef, mirror_walls) = physics
+     continuity, stress, xsph_eps, repulsion, transport_coef, mirror_walls, surface) = physics
     use_summation = continuity is None
     (lx, ly, periodic_x, periodic_y, wall_bottom, wall_top, u_wall_bottom, u_wall_top) = geometry
     nbr, nbr_image, nbr_count = grid[6], grid[7], grid[8]
@@ -227,7 +227,7 @@ def advance(n_steps, dt, state, n, n_total, physics, geometry, grid, skin, guard
         if n_total > n:
             solid_boundary_values(pos, vel_pred, rho_pred, prs, n, n_total, h, body_x, body_y,
                                   rest_density, p0, gamma, eps1, p_background, lx, ly,
-                                  periodic_x, periodic_y, nbr, nbr_count)
+                                  periodic_x, periodic_y, nbr, nbr_count, surface)
         fluid_rates(pos, vel_pred, rho_pred, prs, n, mass, h, nu, eta2, body_x, body_y,
                     lx, ly, periodic_x, periodic_y, wall_bottom, wall_top,
                     continuity, stress, xsph_eps, repulsion, transport_coef, mirror_walls,

@@ -212,10 +212,29 @@ def fluid_rates(
         xsph[i, 1] = sy
 
 
+@njit(cache=True, inline="always")
+def surface_distance_at(x, y, distance, spacing):
+    """Signed distance [m] to the solid surface at (x, y) [m]: bilinear interpolation of the
+    periodic raster ``distance[j, i]`` sampled at ((i + 1/2) spacing, (j + 1/2) spacing)."""
+    ny, nx = distance.shape
+    fx = x / spacing - 0.5
+    fy = y / spacing - 0.5
+    i0 = int(math.floor(fx))
+    j0 = int(math.floor(fy))
+    tx = fx - i0
+    ty = fy - j0
+    i0 %= nx
+    j0 %= ny
+    i1 = (i0 + 1) % nx
+    j1 = (j0 + 1) % ny
+    return ((1.0 - ty) * ((1.0 - tx) * distance[j0, i0] + tx * distance[j0, i1])
+            + ty * ((1.0 - tx) * distance[j1, i0] + tx * distance[j1, i1]))
+
+
 @njit(cache=True, parallel=True, fastmath=True)
 def solid_boundary_values(pos, vel, rho, prs, n_fluid, n_total, h, body_x, body_y,
                           rest_density, p0, gamma, eps1, p_background, lx, ly, periodic_x,
-                          periodic_y, nbr, nbr_count):
+                          periodic_y, nbr, nbr_count, surface):
     """Boundary values of the fixed solid particles n_fluid..n_total-1 (Adami et al. 2012).
 
     From the fluid neighbours f of solid particle w, with Shepard weights W_wf:
@@ -225,6 +244,15 @@ def solid_boundary_values(pos, vel, rho, prs, n_fluid, n_total, h, body_x, body_
       keep rho_w > 0.
     A solid particle with no fluid neighbour gets zero velocity and pressure. Solid particles
     exist only in fully periodic cells, so their lists hold no mirror images.
+
+    surface: None (Adami's -v~_w), or (distance raster [m], its spacing [m], max_ratio,
+    min_distance [m]) for the distance-aware no-slip. v~_w is the velocity at the Shepard
+    mean position of the fluid neighbours, whose mean distance from the true surface is
+    d_f = sum W max(d(x_f), min_distance) / sum W; extrapolating linearly through zero at
+    the surface to the solid particle's depth d_w gives
+      vel_w = -min(d_w / d_f, max_ratio) v~_w,
+    exact for a velocity linear in the wall distance, and so the no-slip sits on the true
+    (curved) surface rather than on the lattice staircase. Adami's value is the ratio 1.
     """
     inv_h = 1.0 / h
     norm = norm_2d(h)
@@ -235,6 +263,7 @@ def solid_boundary_values(pos, vel, rho, prs, n_fluid, n_total, h, body_x, body_
         su = 0.0
         sv = 0.0
         sp = 0.0
+        sd = 0.0
         for k in range(nbr_count[w]):
             f = nbr[w, k]
             if f >= n_fluid:
@@ -246,10 +275,17 @@ def solid_boundary_values(pos, vel, rho, prs, n_fluid, n_total, h, body_x, body_
             su += vel[f, 0] * wgt
             sv += vel[f, 1] * wgt
             sp += (prs[f, 0] + rho[f] * (body_x * dx + body_y * dy)) * wgt
+            if surface is not None:
+                sd += wgt * max(surface_distance_at(pos[f, 0], pos[f, 1], surface[0],
+                                                    surface[1]), surface[3])
         if sw > 0.0:
             p = max(sp / sw, p_background - 0.9 * p0)
-            vel[w, 0] = -su / sw
-            vel[w, 1] = -sv / sw
+            ratio = 1.0
+            if surface is not None:
+                depth = -surface_distance_at(xw, yw, surface[0], surface[1])
+                ratio = min(max(depth, 0.0) * sw / sd, surface[2])
+            vel[w, 0] = -ratio * su / sw
+            vel[w, 1] = -ratio * sv / sw
         else:
             p = p_background
             vel[w, 0] = 0.0

@@ -69,6 +69,34 @@ def guard_raster(geometry, spacing, depth):
     return inside
 
 
+def surface_distance(geometry, spacing, refine=8):
+    """Signed distance [m] to the solid surface, negative inside, at the points
+    ((i + 1/2) spacing, (j + 1/2) spacing), as an array [j, i].
+
+    Exact where the geometry has a signed distance (``distance_to_solid`` of a
+    ``PeriodicCell``: circles, rectangles); otherwise (an image) from periodic Euclidean
+    distance transforms of the solid mask sampled `refine` times finer, accurate to about
+    spacing / refine.
+    """
+    nx = int(round(geometry.lx / spacing))
+    ny = int(round(geometry.ly / spacing))
+    if hasattr(geometry, "distance_to_solid"):
+        X, Y = np.meshgrid((np.arange(nx) + 0.5) * spacing, (np.arange(ny) + 0.5) * spacing)
+        return np.asarray(geometry.distance_to_solid(X, Y), dtype=float)
+    fine = spacing / refine
+    fx, fy = nx * refine, ny * refine
+    X, Y = np.meshgrid((np.arange(fx) + 0.5) * fine, (np.arange(fy) + 0.5) * fine)
+    solid = np.asarray(geometry.solid_mask(X, Y), dtype=bool)
+    tiled = np.tile(solid, (3, 3))
+    # distance from each sample to the nearest sample of the other phase, minus half a
+    # sample: the surface lies between the two
+    inside = ndimage.distance_transform_edt(tiled)[fy:2 * fy, fx:2 * fx]
+    outside = ndimage.distance_transform_edt(~tiled)[fy:2 * fy, fx:2 * fx]
+    signed = np.where(solid, -(inside - 0.5), outside - 0.5) * fine
+    # the sample of the fine raster nearest each coarse point
+    return signed[refine // 2::refine, refine // 2::refine][:ny, :nx].copy()
+
+
 def porous_cell(geometry, resolution, body_force, viscosity, smoothing_length_ratio,
                 velocity_scale=None):
     """Scene of a doubly periodic porous cell at `resolution` particles across x.
@@ -95,6 +123,8 @@ def porous_cell(geometry, resolution, body_force, viscosity, smoothing_length_ra
     scene.solid_positions = pos[keep.ravel()]
     scene.solid_raster = guard_raster(geometry, 0.5 * dx, 0.5 * dx)
     scene.raster_spacing = 0.5 * dx
+    scene.surface_spacing = 0.25 * dx
+    scene.surface_distance = surface_distance(geometry, scene.surface_spacing)
     scene.extra.update(lattice_porosity=float(1.0 - solid.mean()),
                        geometry_porosity=float(geometry.porosity),
                        solid_particles_dropped=int(solid.sum() - keep.sum()))

@@ -37,6 +37,11 @@ class Scene:
     solid_positions: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
     solid_raster: np.ndarray = field(default_factory=lambda: np.zeros((1, 1), dtype=bool))
     raster_spacing: float = 1.0
+    # signed distance [m] to the true solid surface (negative inside), sampled at the points
+    # ((i + 1/2) s, (j + 1/2) s) of spacing surface_spacing [m], rows j: what the
+    # distance-aware no-slip interpolates (sph.no_slip.mode = distance)
+    surface_distance: np.ndarray = field(default_factory=lambda: np.zeros((1, 1)))
+    surface_spacing: float = 1.0
 
     @property
     def n_fluid(self):

@@ -90,6 +90,9 @@ class Scheme:
     repulsion_cutoff_ratio: float = 0.5
     repulsion_p1: float = 12.0
     repulsion_p2: float = 4.0
+    no_slip: str = "adami"              # adami | distance (see physics.solid_boundary_values)
+    no_slip_max_ratio: float = 6.0
+    no_slip_min_distance: float = 0.25  # in units of dx
     time_step_mode: str = "auto"
     fixed_time_step: float = 1.0e-4
     max_time_step_factor: float = 2.0   # fixed dt allowed up to this x the automatic dt
@@ -123,6 +126,8 @@ class Scheme:
             wall_repulsion=rep["enabled"], repulsion_strength=rep["strength"],
             repulsion_cutoff_ratio=rep["cutoff_ratio"], repulsion_p1=rep["p1"],
             repulsion_p2=rep["p2"],
+            no_slip=sph["no_slip"]["mode"], no_slip_max_ratio=sph["no_slip"]["max_ratio"],
+            no_slip_min_distance=sph["no_slip"]["min_distance"],
             time_step_mode=ts["mode"], fixed_time_step=ts["fixed"],
             max_time_step_factor=ts["max_factor"], allow_unstable=ts["allow_unstable"],
             cfl=ts["cfl"],
@@ -358,6 +363,10 @@ class Solver:
                   * self.sound_speed**2) if scheme.transport_velocity else None,
             (float(scene.u_wall_bottom), float(scene.u_wall_top))
             if (scene.wall_bottom or scene.wall_top) else None,
+            (np.ascontiguousarray(scene.surface_distance, dtype=np.float64),
+             float(scene.surface_spacing), float(scheme.no_slip_max_ratio),
+             float(scheme.no_slip_min_distance * dx))
+            if scheme.no_slip == "distance" and scene.n_solid > 0 else None,
         )
         self.geometry = (float(scene.lx), float(scene.ly), bool(scene.periodic_x),
                          bool(scene.periodic_y), bool(scene.wall_bottom), bool(scene.wall_top),

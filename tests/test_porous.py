@@ -50,7 +50,7 @@ def test_continuity_sees_solid_particles_at_rest(config):
 
     st[1][n:] = np.random.default_rng(1).normal(size=(solver.n_total - n, 2))
     (mass, h, nu, eta2, bx, by, _, _, _, _, _, continuity, stress, xsph_eps, repulsion,
-     transport_coef, mirror_walls) = solver.physics
+     transport_coef, mirror_walls, _) = solver.physics
     fluid_rates(st[0], st[1], st[2], st[10], n, mass, h, nu, eta2, bx, by,
                 *solver.geometry[:6], continuity, stress, xsph_eps, repulsion,
                 transport_coef, mirror_walls, solver.grid[6], solver.grid[7],
@@ -72,12 +72,15 @@ def _fem(config, geometry):
     return measures["k_darcy"], profiles(sol, geometry, 51)
 
 
-# the fast check of the 32/64/128 study (results/cells/*.json), at 24 across. Measured:
-# square k +6.3%, profile L2 8.5% (x = L/2) and 4.3% (x = L); cylinder k -7.3%, 9.9% and
-# 8.3% (its lattice staircase is coarse at 24). The bounds leave room for the ~0.3% time
-# scatter and the ~1% run-to-run spread of k (the steady stop moves with the particle noise)
-BOUNDS = {"square": ((0.0, 0.085), {"mid": 0.10, "outlet": 0.055}),
-          "cylinder": ((-0.10, 0.0), {"mid": 0.12, "outlet": 0.10})}
+# the fast check of the 32/64/128 study (results/cells/*.json), at 24 across. Measured with
+# the study scheme (distance-aware no-slip): square k +7.1%, profile L2 8.4% (x = L/2) and
+# 5.8% (x = L), scatter 5.1e-3; cylinder k +0.75%, 8.2% and 1.3%, scatter 2.2e-3. (With
+# Adami's no-slip: square +6.0%, 8.1%, 5.3%; cylinder -7.3%, 9.1%, 7.5%: the staircase.)
+# The bounds leave about 1.2x room, and 2% in k for the ~1% run-to-run spread (the steady
+# stop moves with the particle noise)
+BOUNDS = {"square": ((0.0, 0.085), {"mid": 0.10, "outlet": 0.07}),
+          "cylinder": ((-0.02, 0.03), {"mid": 0.10, "outlet": 0.03})}
+SCATTER_BOUND = 7.5e-3
 
 
 @pytest.mark.parametrize("name", ["square", "cylinder"])
@@ -96,7 +99,7 @@ def test_coarse_cell_permeability_and_profiles_close_to_fem(config, name):
         assert np.linalg.norm(profiles[line] - ref) / np.linalg.norm(ref) < bound[line]
     assert record["u_superficial"] == pytest.approx(
         scene.extra["lattice_porosity"] * record["u_intrinsic"], rel=1e-12)
-    assert record["scatter"] < 5e-3
+    assert record["scatter"] < SCATTER_BOUND
     assert record["max_density_deviation"] < scheme.max_density_deviation
     # every fluid particle stayed out of the solid (the guard would have stopped the run)
     assert not geometry.solid_mask(final.positions[:, 0], final.positions[:, 1]).any()
@@ -145,7 +148,8 @@ def test_warm_start_reaches_the_cold_steady_state(config):
 
 @pytest.mark.slow
 def test_random_medium_at_64_close_to_fem(config):
-    # measured: SPH k +6.0% against FEM on the exact discs (throats of 5 spacings)
+    # measured: SPH k +6.0% against FEM on the exact discs (throats of 5 spacings) with
+    # Adami's no-slip, +5.7% with the distance-aware one (the workflow's medium, b = 0.2)
     from femref.cells import solve_level
     from porescale import media
 
@@ -157,3 +161,62 @@ def test_random_medium_at_64_close_to_fem(config):
     control = Control(stop="steady", steady_tolerance=1e-2, max_time=2.0, sample_interval=0.01)
     record, _, _, _ = porous_flow(scene, cell, scheme, control, 0.3, 3, 1)
     assert abs(record["k_darcy"] / fem["k_darcy"] - 1.0) < 0.08
+
+
+def test_surface_distance_of_an_image_matches_its_pixel_boundary():
+    # an image cell is the union of its pixels: a 6 x 4 block of solid pixels is the
+    # rectangle of their edges; the distance-transform path must find that boundary
+    from porescale.geometry import ImageCell, Rectangle
+    from sphcore.porous import surface_distance
+
+    n, p = 16, 1e-3 / 16
+    solid = np.zeros((n, n), dtype=bool)
+    solid[5:9, 4:10] = True                       # rows j = 5..8, columns i = 4..9
+    cell = ImageCell(solid, p)
+    spacing = 0.25 * p
+    d = surface_distance(cell, spacing)
+    rect = Rectangle(3.5 * p, 4.5 * p, 9.5 * p, 8.5 * p)
+    X, Y = np.meshgrid((np.arange(d.shape[1]) + 0.5) * spacing,
+                       (np.arange(d.shape[0]) + 0.5) * spacing)
+    exact = rect.signed_distance(X, Y)
+    near = np.abs(exact) < 3 * p                  # where the no-slip reads it
+    # accurate to about the fine sample (spacing / 8), and the sign right everywhere
+    assert np.abs(d - exact)[near].max() < 0.2 * spacing
+    assert np.array_equal(d < 0, exact < 0)
+
+
+def test_distance_no_slip_extrapolates_a_linear_wall_profile_exactly(config):
+    # u_x = a d (d: distance from the nearest face of the square) is linear in the wall
+    # distance near the middle of a face; the distance-aware no-slip extrapolates it to
+    # every solid particle there exactly, Adami's value (minus the Shepard average) does not
+    from sphcore.physics import solid_boundary_values
+
+    geometry = square_cell(0.5e-3)
+    scene = porous_cell(geometry, 32, 0.2, 1e-6, 1.1)
+    dx = scene.spacing
+    a = 10.0                                      # [1/s]
+    d_fluid = geometry.distance_to_solid(scene.positions[:, 0], scene.positions[:, 1])
+    scene.velocities[:, 0] = a * d_fluid
+    result = {}
+    for mode in ("adami", "distance"):
+        solver = Solver(scene, _scheme(config, no_slip=mode),
+                        Control(stop="steps", steps=1, sample_interval=1e-3))
+        st, n = solver.state, scene.n_fluid
+        integrator.rebuild_neighbours(st[0], st[11], solver.n_total, solver.geometry,
+                                      solver.grid)
+        ph, g = solver.physics, solver.geometry
+        solid_boundary_values(st[0], st[1], st[2], st[10], n, solver.n_total, ph[1], ph[4],
+                              ph[5], ph[6], ph[7], ph[8], ph[9], ph[10], g[0], g[1], g[2],
+                              g[3], solver.grid[6], solver.grid[8], ph[-1])
+        result[mode] = st[1][n:, 0].copy()
+    sx, sy = scene.solid_positions[:, 0], scene.solid_positions[:, 1]
+    depth = -geometry.distance_to_solid(sx, sy)
+    # solid particles under the middle third of the faces x = 0.25 mm and x = 0.75 mm, whose
+    # fluid neighbours all lie beyond that one face
+    face = (np.abs(sy - 0.5e-3) < 0.08e-3) & (np.abs(np.abs(sx - 0.5e-3) - 0.25e-3) < 3.3 * dx)
+    assert face.sum() >= 12
+    expected = -a * depth[face]
+    assert np.abs(result["distance"][face] - expected).max() < 1e-9 * a * dx
+    # Adami's value is off by the difference between the particle's depth and the mean
+    # fluid distance: a large error for the first layers
+    assert np.abs(result["adami"][face] - expected).max() > 0.3 * a * dx
