@@ -190,11 +190,12 @@ stability:
   # force_number, compressibility.
   required_margin: 1.5
   # The region as measured by the last full study (rule stability_region recomputes it
-  # from the sweeps and records whether it still holds): courant from the Poiseuille
-  # channel at 20 across (stable at 2x dt, 0.49; unstable at 3x, 0.74), fourier from the
-  # viscous-limited channel at 80 (stable at 2x, 0.249; unstable at 2.5x, 0.31),
-  # compressibility from the cylinder cell (stable at Mach 0.06, 0.0184; unstable at 0.08)
-  measured_region: {courant: 0.49, fourier: 0.249, compressibility: 0.0184}
+  # from the sweeps and records whether it still holds), at cfl 0.3 / viscous 0.15 and the
+  # distance-aware no-slip: courant from the Poiseuille channel at 20 across (stable at 2x
+  # dt, 0.59; unstable at 2.5x, 0.74), fourier from the viscous-limited channel at 80
+  # (stable at 1.6x, 0.240; unstable at 2x, 0.30), compressibility from the cylinder cell
+  # (stable at Mach 0.08, 0.0328; unstable at 0.1, 0.051)
+  measured_region: {courant: 0.592, fourier: 0.2397, compressibility: 0.0327}
   sweeps:
     # x the automatic dt; 1.6x puts a point at the Courant number of the recorded bound
     time_step_factor: [0.25, 0.5, 1.0, 1.6, 2.0, 2.5, 3.0]
