@@ -21,8 +21,8 @@ import numpy as np
 from numba import njit, prange
 
 from .neighbours import bin_particles, build_verlet_list, max_displacement
-from .physics import (PRS_COLUMNS, equation_of_state, fluid_rates, pressure_terms,
-                      solid_boundary_values, summation_density)
+from .physics import (PRS_COLUMNS, equation_of_state, fluid_rates, fluid_surface_distances,
+                      pressure_terms, solid_boundary_values, summation_density)
 
 STATUS_OK = 0
 STATUS_NONFINITE = 1
@@ -173,6 +173,7 @@ def compute_rates(state, n, n_total, physics, geometry, grid):
     else:
         equation_of_state(rho, prs, n, rest_density, p0, gamma, eps1, p_background)
     if n_total > n:
+        fluid_surface_distances(pos, n, surface)
         solid_boundary_values(pos, vel, rho, prs, n, n_total, h, body_x, body_y, rest_density,
                               p0, gamma, eps1, p_background, lx, ly, periodic_x, periodic_y,
                               nbr, nbr_count, surface)
@@ -225,6 +226,7 @@ def advance(n_steps, dt, state, n, n_total, physics, geometry, grid, skin, guard
                               mirror_walls, nbr, nbr_image, nbr_count, rest_density, p0,
                               gamma, eps1, p_background)
         if n_total > n:
+            fluid_surface_distances(pos, n, surface)
             solid_boundary_values(pos, vel_pred, rho_pred, prs, n, n_total, h, body_x, body_y,
                                   rest_density, p0, gamma, eps1, p_background, lx, ly,
                                   periodic_x, periodic_y, nbr, nbr_count, surface)

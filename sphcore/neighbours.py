@@ -48,14 +48,6 @@ def image_y(y, image, ly):
     return y
 
 
-@njit(cache=True, inline="always")
-def pair_separation(pos, i, j, image, lx, ly, periodic_x, periodic_y):
-    """(dx, dy, r^2) [m, m, m^2] from image `image` of particle j to particle i."""
-    dx = min_image(pos[i, 0] - pos[j, 0], lx, periodic_x)
-    dy = min_image(pos[i, 1] - image_y(pos[j, 1], image, ly), ly, periodic_y)
-    return dx, dy, dx * dx + dy * dy
-
-
 @njit(cache=True)
 def bin_particles(pos, lx, ly, ncx, ncy, cell_start, cell_particles, cell_of):
     """Counting sort of particles into an ncx x ncy grid over [0, lx) x [0, ly).

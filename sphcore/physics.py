@@ -25,6 +25,8 @@ artificial stress R_ij of Monaghan (2000) / Gray et al. (2001):
 
 import math
 
+import numpy as np
+
 from numba import njit, prange
 
 from .boundaries import ghost_velocity, lennard_jones
@@ -231,6 +233,33 @@ def surface_distance_at(x, y, distance, spacing):
             + ty * ((1.0 - tx) * distance[j1, i0] + tx * distance[j1, i1]))
 
 
+@njit(cache=True, fastmath=True)
+def surface_distances(points, distance, spacing):
+    """:func:`surface_distance_at` [m] of each of points (n, 2) [m]."""
+    out = np.empty(points.shape[0])
+    for k in range(points.shape[0]):
+        out[k] = surface_distance_at(points[k, 0], points[k, 1], distance, spacing)
+    return out
+
+
+@njit(cache=True, parallel=True, fastmath=True)
+def _fluid_distances(pos, n_fluid, distance, spacing, min_distance, out):
+    for f in prange(n_fluid):
+        out[f] = max(surface_distance_at(pos[f, 0], pos[f, 1], distance, spacing),
+                     min_distance)
+
+
+@njit(cache=True)
+def fluid_surface_distances(pos, n_fluid, surface):
+    """Fill surface[5][f] = max(d(x_f), min_distance) [m] for the first n_fluid particles,
+    once per step, for the distance-aware no-slip (see :func:`solid_boundary_values`);
+    nothing when surface is None (Adami's no-slip, or no solid). (The prange loop is a
+    function of its own: inside an ``is not None`` branch, Numba 0.68 compiled it to a loop
+    that wrote nothing.)"""
+    if surface is not None:
+        _fluid_distances(pos, n_fluid, surface[0], surface[1], surface[3], surface[5])
+
+
 @njit(cache=True, parallel=True, fastmath=True)
 def solid_boundary_values(pos, vel, rho, prs, n_fluid, n_total, h, body_x, body_y,
                           rest_density, p0, gamma, eps1, p_background, lx, ly, periodic_x,
@@ -246,7 +275,9 @@ def solid_boundary_values(pos, vel, rho, prs, n_fluid, n_total, h, body_x, body_
     exist only in fully periodic cells, so their lists hold no mirror images.
 
     surface: None (Adami's -v~_w), or (distance raster [m], its spacing [m], max_ratio,
-    min_distance [m]) for the distance-aware no-slip. v~_w is the velocity at the Shepard
+    min_distance [m], depth of each solid particle [m] (>= 0, fixed), fluid distances [m]
+    of this step from :func:`fluid_surface_distances`) for the distance-aware no-slip.
+    v~_w is the velocity at the Shepard
     mean position of the fluid neighbours, whose mean distance from the true surface is
     d_f = sum W max(d(x_f), min_distance) / sum W; extrapolating linearly through zero at
     the surface to the solid particle's depth d_w gives
@@ -276,14 +307,12 @@ def solid_boundary_values(pos, vel, rho, prs, n_fluid, n_total, h, body_x, body_
             sv += vel[f, 1] * wgt
             sp += (prs[f, 0] + rho[f] * (body_x * dx + body_y * dy)) * wgt
             if surface is not None:
-                sd += wgt * max(surface_distance_at(pos[f, 0], pos[f, 1], surface[0],
-                                                    surface[1]), surface[3])
+                sd += wgt * surface[5][f]
         if sw > 0.0:
             p = max(sp / sw, p_background - 0.9 * p0)
             ratio = 1.0
             if surface is not None:
-                depth = -surface_distance_at(xw, yw, surface[0], surface[1])
-                ratio = min(max(depth, 0.0) * sw / sd, surface[2])
+                ratio = min(surface[4][w - n_fluid] * sw / sd, surface[2])
             vel[w, 0] = -ratio * su / sw
             vel[w, 1] = -ratio * sv / sw
         else:

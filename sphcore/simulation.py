@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import integrator
+from . import integrator, physics
 from .eos import reference_pressure
 from .kernel import SUPPORT, w_quintic
 from .neighbours import grid_shape
@@ -363,10 +363,7 @@ class Solver:
                   * self.sound_speed**2) if scheme.transport_velocity else None,
             (float(scene.u_wall_bottom), float(scene.u_wall_top))
             if (scene.wall_bottom or scene.wall_top) else None,
-            (np.ascontiguousarray(scene.surface_distance, dtype=np.float64),
-             float(scene.surface_spacing), float(scheme.no_slip_max_ratio),
-             float(scheme.no_slip_min_distance * dx))
-            if scheme.no_slip == "distance" and scene.n_solid > 0 else None,
+            self._no_slip_surface(scene, scheme, dx),
         )
         self.geometry = (float(scene.lx), float(scene.ly), bool(scene.periodic_x),
                          bool(scene.periodic_y), bool(scene.wall_bottom), bool(scene.wall_top),
@@ -380,6 +377,21 @@ class Solver:
         self.guard = (int(scheme.check_every), float(scheme.max_density_deviation),
                       float(scheme.max_mach * self.sound_speed))
         self._validate_output_times()
+
+    @staticmethod
+    def _no_slip_surface(scene, scheme, dx):
+        """The ``surface`` argument of ``physics.solid_boundary_values``: None for Adami's
+        no-slip or a scene without solid; else the distance raster, its spacing, the ratio
+        cap, the smallest fluid distance [m], the depth of each solid particle [m] (solids
+        never move, so once) and room for the fluid distances of each step."""
+        if scheme.no_slip != "distance" or scene.n_solid == 0:
+            return None
+        raster = np.ascontiguousarray(scene.surface_distance, dtype=np.float64)
+        spacing = float(scene.surface_spacing)
+        depth = np.maximum(-physics.surface_distances(
+            np.ascontiguousarray(scene.solid_positions, dtype=np.float64), raster, spacing), 0.0)
+        return (raster, spacing, float(scheme.no_slip_max_ratio),
+                float(scheme.no_slip_min_distance * dx), depth, np.zeros(scene.n_fluid))
 
     def _validate_output_times(self):
         dt_s = self.control.sample_interval

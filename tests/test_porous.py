@@ -189,7 +189,7 @@ def test_distance_no_slip_extrapolates_a_linear_wall_profile_exactly(config):
     # u_x = a d (d: distance from the nearest face of the square) is linear in the wall
     # distance near the middle of a face; the distance-aware no-slip extrapolates it to
     # every solid particle there exactly, Adami's value (minus the Shepard average) does not
-    from sphcore.physics import solid_boundary_values
+    from sphcore.physics import fluid_surface_distances, solid_boundary_values
 
     geometry = square_cell(0.5e-3)
     scene = porous_cell(geometry, 32, 0.2, 1e-6, 1.1)
@@ -205,6 +205,7 @@ def test_distance_no_slip_extrapolates_a_linear_wall_profile_exactly(config):
         integrator.rebuild_neighbours(st[0], st[11], solver.n_total, solver.geometry,
                                       solver.grid)
         ph, g = solver.physics, solver.geometry
+        fluid_surface_distances(st[0], n, ph[-1])
         solid_boundary_values(st[0], st[1], st[2], st[10], n, solver.n_total, ph[1], ph[4],
                               ph[5], ph[6], ph[7], ph[8], ph[9], ph[10], g[0], g[1], g[2],
                               g[3], solver.grid[6], solver.grid[8], ph[-1])
