@@ -18,8 +18,9 @@ for key, color in (("ours", "C0"), ("pysph", "C3")):
     h = rec["history"][key]
     wall = np.asarray(h["time"]) * h["wall_per_sim_s"]
     ax.semilogy(wall, h["error"], "-", color=color, label=names[key])
-for th in rec["time_to_error"]:
-    ax.axhline(th["threshold"], color="0.6", ls=":", lw=0.8)
+for k, th in enumerate(rec["time_to_error"]):
+    ax.axhline(th["threshold"], color="0.6", ls=":", lw=0.8,
+               label="errors whose wall time is reported" if k == 0 else None)
 ax.set_xlabel("wall time on 2 threads (compile excluded) [s]")
 ax.set_ylabel("L2 error against the steady series / u_max [-]")
 ax.set_title(f"Poiseuille {rec['resolution']} x {rec['resolution']}, same dt and c_s",
