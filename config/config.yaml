@@ -97,6 +97,19 @@ schemes:
     # faces lie on the lattice, +3.97% -> +4.27% and +1.30% -> +1.50%
     no_slip: {mode: distance}
 study_scheme: corrected
+# The study scheme in the channels (validation, benchmark, peer comparison, channel stability
+# study) with the terms a straight laminar channel does not need switched off, and so
+# compiled out of its pair loops (1.3-1.4x more steps/s at 40 x 40). Particles there stay
+# on their rows between mirror walls: no obstacle to shear the lattice into clumps and
+# voids (what the transport velocity and the artificial stress are for), no solid to keep
+# fluid out of, no disorder for XSPH to smooth. Measured, Poiseuille 40 x 40: steady L2
+# 0.1117% with them, 0.1118% without; the channel stability study runs this scheme and
+# switches each term back on to show that none of them changes the result.
+channel_overrides:
+  artificial_stress: {enabled: false}
+  xsph: {enabled: false}
+  wall_repulsion: {enabled: false}
+  transport_velocity: {enabled: false}
 
 validation:
   width: 1.0e-3                  # L [m], channel width and periodic length
@@ -203,9 +216,11 @@ stability:
     reynolds: [1, 3, 10, 30, 100]
     h_over_dx: [1.0, 1.1, 1.2, 1.3, 1.45, 1.6]
     disorder: [0.02, 0.05, 0.1, 0.2]
-    artificial_stress: [0]
-    xsph: [0]
-    wall_repulsion: [0]
+    # the channel runs without these (channel_overrides): each switched back on alone
+    artificial_stress: [1]
+    xsph: [1]
+    wall_repulsion: [1]
+    transport_velocity: [1]
     long_run: [10]
   # the time-step sweep on the channel at 80 across, where the viscous limit sets dt: the
   # Fourier number rises while the Courant number stays below 0.25 (at 20 across and in the

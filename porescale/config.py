@@ -158,23 +158,34 @@ def deep_merge(base, override):
     return out
 
 
-def scheme(config, name):
-    """The ``sph`` section with the override ``schemes[name]`` applied."""
+def scheme(config, name, scene="cell"):
+    """The ``sph`` section with the override ``schemes[name]`` applied; in a channel
+    (``scene="channel"``) the study scheme also gets ``channel_overrides``, the terms a
+    channel does not need switched off. Other schemes (the paper's) run as they are."""
     if name not in config["schemes"]:
         raise ConfigError(f"scheme {name!r} is not allowed; allowed: "
                           f"{', '.join(config['schemes'])}")
-    return deep_merge(config["sph"], config["schemes"][name])
+    if scene not in ("cell", "channel"):
+        raise ConfigError(f"scene {scene!r} is not allowed; allowed: cell, channel")
+    merged = deep_merge(config["sph"], config["schemes"][name])
+    if scene == "channel" and name == config["study_scheme"]:
+        merged = deep_merge(merged, config.get("channel_overrides", {}))
+    return merged
 
 
-def scheme_differences(config, name):
-    """{dotted key: value} of what scheme ``name`` changes relative to ``sph``."""
+def scheme_differences(config, name, scene="cell"):
+    """{dotted key: value} of what scheme ``name`` (in ``scene``, see :func:`scheme`)
+    changes relative to ``sph``."""
     def flatten(d, prefix=""):
         for k, v in d.items():
             if isinstance(v, dict):
                 yield from flatten(v, f"{prefix}{k}.")
             else:
                 yield f"{prefix}{k}", v
-    return dict(flatten(config["schemes"][name]))
+    overrides = config["schemes"][name]
+    if scene == "channel" and name == config["study_scheme"]:
+        overrides = deep_merge(overrides, config.get("channel_overrides", {}))
+    return dict(flatten(overrides))
 
 
 def regular_cell(config, name):

@@ -130,6 +130,7 @@ properties:
     type: object
     additionalProperties: {$ref: "#/$defs/sph_common"}
   study_scheme: {type: string}
+  channel_overrides: {$ref: "#/$defs/sph_common"}
   validation:
     type: object
     additionalProperties: false
@@ -330,6 +331,7 @@ properties:
           artificial_stress: {type: array, items: {enum: [0, 1]}}
           xsph: {type: array, items: {enum: [0, 1]}}
           wall_repulsion: {type: array, items: {enum: [0, 1]}}
+          transport_velocity: {type: array, items: {enum: [0, 1]}}
           long_run: {type: array, items: {type: number, minimum: 1}}
       cylinder:
         type: object

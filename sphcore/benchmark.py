@@ -70,7 +70,7 @@ def main(argv=None):
     out = run_benchmark(args.resolutions or bench.get("resolutions", [40, 80]),
                         args.threads or bench.get("threads", [numba.config.NUMBA_NUM_THREADS]),
                         args.steps, cfg["validation"]["width"], cfg["fluid"],
-                        study_config.scheme(cfg, cfg["study_scheme"]),
+                        study_config.scheme(cfg, cfg["study_scheme"], "channel"),
                         cfg["validation"]["poiseuille"]["body_force"])
     if args.json:
         io.write_json(args.json, out)

@@ -109,7 +109,8 @@ def default_scenes(config):
     v = config["validation"]
     # the validation runs the paper's scheme (fixed dt) at its own resolution only
     for name, sph, resolutions in (
-            ("study", study, sorted(set(v["convergence_resolutions"]) | {v["resolution"]})),
+            ("study", cfgmod.scheme(config, config["study_scheme"], "channel"),
+             sorted(set(v["convergence_resolutions"]) | {v["resolution"]})),
             ("paper", cfgmod.scheme(config, "paper"), [v["resolution"]])):
         scheme = Scheme.from_config(fluid, sph)
         for n in resolutions:

@@ -12,7 +12,8 @@ Parameters (each relative to the default scene):
   reynolds          body force b = 8 Re nu^2 / L^3 (Re = u_peak L / nu)
   h_over_dx         smoothing length ratio
   disorder          initial random displacement, uniform in a disc of radius value x dx
-  artificial_stress / xsph / wall_repulsion   0 = switched off
+  artificial_stress / xsph / wall_repulsion / transport_velocity
+                    0 = switched off, 1 = switched on (against the scheme given)
   long_run          default settings run for value x end_time
 
 Each entry also records the dimensionless numbers of its run (:func:`stability_numbers`), so
@@ -26,6 +27,9 @@ import numpy as np
 from . import analytic, scenes
 from .simulation import (Control, NotSteady, Scheme, SimulationDiverged, Solver,
                          choose_sound_speed, choose_time_step)
+
+
+SWITCHES = ("artificial_stress", "xsph", "wall_repulsion", "transport_velocity")
 
 
 def stability_numbers(smoothing_length, dt, sound_speed, velocity_scale, length_scale,
@@ -102,7 +106,7 @@ def run_case(parameter, value, resolution, width, fluid, sph, end_time, error_bo
         scheme.smoothing_length_ratio = value
     elif parameter == "disorder":
         disorder = value
-    elif parameter in ("artificial_stress", "xsph", "wall_repulsion"):
+    elif parameter in SWITCHES:
         setattr(scheme, parameter, bool(value))
     elif parameter == "long_run":
         end_time = end_time * value
@@ -156,9 +160,6 @@ def _history(result):
             "mean_u": [float(u) for u in result.history["mean_u"]]}
 
 
-CELL_SWITCHES = ("artificial_stress", "xsph", "wall_repulsion", "transport_velocity")
-
-
 def run_cell_case(parameter, value, geometry, resolution, fluid, sph, body_force, end_time,
                   k_reference, reynolds_reference, error_bound, seed=0, average_fraction=0.4):
     """One stability run on a porous cell (e.g. the cylinder cell); returns the
@@ -184,7 +185,7 @@ def run_cell_case(parameter, value, geometry, resolution, fluid, sph, body_force
         scheme.smoothing_length_ratio = value
     elif parameter == "disorder":
         disorder = value
-    elif parameter in CELL_SWITCHES:
+    elif parameter in SWITCHES:
         setattr(scheme, parameter, bool(value))
     elif parameter == "long_run":
         end_time = end_time * value

@@ -69,6 +69,21 @@ def test_scheme_merge(config):
     assert study_config.scheme_differences(config, "paper") == {"time_step.mode": "fixed"}
 
 
+def test_channel_overrides_apply_to_the_study_scheme_in_channels_only(config):
+    study = config["study_scheme"]
+    channel = study_config.scheme(config, study, "channel")
+    cell = study_config.scheme(config, study)
+    for term in ("artificial_stress", "xsph", "wall_repulsion", "transport_velocity"):
+        assert channel[term]["enabled"] is False
+    assert cell["transport_velocity"]["enabled"] and cell["artificial_stress"]["enabled"]
+    # the paper's scheme runs with its own terms everywhere
+    assert study_config.scheme(config, "paper", "channel") == study_config.scheme(config, "paper")
+    diff = study_config.scheme_differences(config, study, "channel")
+    assert diff["xsph.enabled"] is False and diff["density"] == "summation"
+    with pytest.raises(study_config.ConfigError, match="scene 'pipe' is not allowed"):
+        study_config.scheme(config, study, "pipe")
+
+
 def test_json_writer_drops_values_not_computed(tmp_path):
     from porescale import io
 

@@ -98,13 +98,28 @@ def test_steady_poiseuille_coarse_bias_smaller_with_corrected_softening(config):
     errors = {}
     for name in ("corrected", "paper"):
         rec, _, _ = validation.run_channel("poiseuille", 20, 1e-3, config["fluid"],
-                                           scheme_config(config, name), config["run_control"],
+                                           scheme_config(config, name, "channel"),
+                                           config["run_control"],
                                            {"body_force": 0.02})
         assert rec["steady_time"] is not None
         errors[name] = rec["l2_rel_error"][-1]
     assert errors["corrected"] < 5e-3
     assert errors["paper"] < 1e-2
     assert errors["corrected"] < 0.6 * errors["paper"]
+
+
+def test_channel_scheme_without_the_unneeded_terms_gives_the_same_channel_flow(config):
+    # the study scheme in a channel runs without artificial stress, XSPH, repulsion and
+    # transport velocity (channel_overrides); with them the steady Poiseuille flow at 20
+    # across is the same to within 1% of its error (measured: 0.3926% with them, 0.3930% without)
+    errors = {}
+    for scene in ("cell", "channel"):
+        sph = scheme_config(config, config["study_scheme"], scene)
+        rec, _, _ = validation.run_channel("poiseuille", 20, 1e-3, config["fluid"], sph,
+                                           config["run_control"], {"body_force": 0.02})
+        errors[scene] = rec["l2_rel_error"][-1]
+    assert errors["channel"] < 5e-3
+    assert abs(errors["channel"] - errors["cell"]) < 0.01 * errors["cell"]
 
 
 def test_divergence_guard_stops_blow_up(config):

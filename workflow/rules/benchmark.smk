@@ -21,7 +21,7 @@ rule benchmark_sph_channel:
         bench=config["benchmark"],
         width=VAL["width"],
         fluid=config["fluid"],
-        sph=sph_scheme(STUDY_SCHEME),
+        sph=sph_scheme(STUDY_SCHEME, "channel"),
         body_force=VAL["poiseuille"]["body_force"],
         code=sph_code("benchmark.py"),
     script:
@@ -48,8 +48,10 @@ rule sph_channel_fixed_steps:
         runtime=30,
     params:
         fluid=config["fluid"],
-        sph=lambda w: sph_scheme(w.scheme),
-        scheme_differences=lambda w: study_config.scheme_differences(config, w.scheme),
+        sph=lambda w: sph_scheme(w.scheme, "channel"),
+        scheme_differences=lambda w: study_config.scheme_differences(
+            config, w.scheme, "channel"
+        ),
         run_control=dict(
             config["run_control"],
             stop="steps",
@@ -148,7 +150,7 @@ rule benchmark_peers_pysph:
         peer=config["benchmark"]["peers"],
         width=VAL["width"],
         fluid=config["fluid"],
-        sph=sph_scheme(STUDY_SCHEME),
+        sph=sph_scheme(STUDY_SCHEME, "channel"),
         body_force=VAL["poiseuille"]["body_force"],
         code=sph_code("benchmark.py"),
     script:

@@ -15,8 +15,9 @@ wildcard_constraints:
     resolution=r"\d+",
 
 
-def sph_scheme(name):
-    return study_config.scheme(config, name)
+def sph_scheme(name, scene="cell"):
+    """The sph section of scheme `name` as a scene runs it (see porescale.config.scheme)."""
+    return study_config.scheme(config, name, scene)
 
 
 def validation_record(flow, scheme, resolution):

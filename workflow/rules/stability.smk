@@ -21,7 +21,7 @@ rule stability_channel:
     params:
         stability={k: v for k, v in config["stability"].items() if k != "cylinder"},
         fluid=config["fluid"],
-        sph=sph_scheme(STUDY_SCHEME),
+        sph=sph_scheme(STUDY_SCHEME, "channel"),
         width=VAL["width"],
         body_force=VAL["poiseuille"]["body_force"],
         code=sph_code("stability.py"),
@@ -150,6 +150,7 @@ rule stability_region:
                 "sph",
                 "schemes",
                 "study_scheme",
+                "channel_overrides",
                 "run_control",
                 "validation",
                 "cells",

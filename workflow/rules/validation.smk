@@ -22,8 +22,10 @@ rule sph_channel:
         runtime=30,
     params:
         fluid=config["fluid"],
-        sph=lambda w: sph_scheme(w.scheme),
-        scheme_differences=lambda w: study_config.scheme_differences(config, w.scheme),
+        sph=lambda w: sph_scheme(w.scheme, "channel"),
+        scheme_differences=lambda w: study_config.scheme_differences(
+            config, w.scheme, "channel"
+        ),
         run_control=config["run_control"],
         flow_params=lambda w: VAL[w.flow],
         width=VAL["width"],

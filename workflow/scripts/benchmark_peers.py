@@ -138,6 +138,10 @@ io.write_json(smk.output.record, {
     "case": "poiseuille", "resolution": res, "width": width, "body_force": b,
     "viscosity": nu, "sound_speed": c, "dt": dt,
     "smoothing_length_ratio": scheme.smoothing_length_ratio,
+    # the terms of our pair loop in this run (the study scheme as a channel runs it)
+    "ours_terms": {"density": scheme.density, "artificial_stress": scheme.artificial_stress,
+                   "xsph": scheme.xsph, "wall_repulsion": scheme.wall_repulsion,
+                   "transport_velocity": scheme.transport_velocity},
     "compile_s": {"ours": compile_s, "pysph_first_run": float(first["setup_s"])},
     "pysph_environment": io.read_json(smk.input.env), "throughput": throughput,
     "history": {"ours": ours_hist, "pysph": their_hist}, "time_to_error": to_error,

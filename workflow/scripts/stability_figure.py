@@ -19,7 +19,7 @@ if "error" not in table:
     table["error"] = np.nan
 import textwrap  # noqa: E402
 
-# switches (0 = off) and the single long run share one categorical panel; every numeric
+# switches (0 = off, 1 = on) and the single long run share one categorical panel; every numeric
 # sweep gets its own
 CATEGORICAL = ("artificial_stress", "xsph", "wall_repulsion", "transport_velocity", "long_run")
 # a sweep repeated at another resolution (the viscous check) is a panel of its own
@@ -49,7 +49,8 @@ for ax in axes.ravel()[len(panels):]:
 def variant_label(name, value):
     if name == "long_run":
         return f"{value:g}x long run"
-    return name.replace("_", " ") + (" off" if value == 0 else f" = {value:g}")
+    # the switches toggle a term against the scene's scheme: 0 = off, 1 = on
+    return name.replace("_", " ") + {0.0: " off", 1.0: " on"}.get(float(value), f" = {value:g}")
 
 
 for ax, name in zip(axes.ravel(), panels):
