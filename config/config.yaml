@@ -156,6 +156,13 @@ cells:
     run_control: {steady_tolerance: 3.0e-3, max_time: 2.0}
     average_time: 0.2            # [s] of averaging after steady state
     profile_snapshots: 5         # fields averaged for the profiles, spread over that time
+    # the same runs at a larger smoothing length (h / dx), to tell the SPH operators' own
+    # error at fixed h / dx (which does not vanish as dx -> 0) from the no-slip's: at
+    # h = 1.1 dx the cylinder's difference does not fall with resolution
+    smoothing_check:
+      cells: [cylinder]
+      smoothing_length_ratio: 1.3
+      resolutions: [32, 64, 128]
   # FEM on the solid as the SPH lattice sees it (its lattice points inside the obstacle, as
   # pixels), at each SPH resolution: separates the staircase error of the particle
   # representation from the error of the SPH scheme. Element sizes in lattice spacings.

@@ -225,6 +225,18 @@ properties:
               sample_interval: {$ref: "#/$defs/positive"}
           average_time: {$ref: "#/$defs/positive"}
           profile_snapshots: {type: integer, minimum: 1, maximum: 100}
+          smoothing_check:
+            type: object
+            additionalProperties: false
+            required: [cells, smoothing_length_ratio, resolutions]
+            properties:
+              cells:
+                type: array
+                items: {enum: [square, cylinder]}
+              smoothing_length_ratio: {type: number, minimum: 0.8, maximum: 2.0}
+              resolutions:
+                type: array
+                items: {type: integer, minimum: 8, maximum: 1024}
       lattice_fem:
         type: object
         additionalProperties: false

@@ -139,16 +139,18 @@ def sort_by_cell(state, n, grid):
 
 
 @njit(cache=True)
-def rebuild_neighbours(pos, pos_at_build, n, geometry, grid, binned=False):
-    """Rebuild the Verlet list of all n particles (fluid and solid) from a fresh cell list
-    (or from the one in ``grid`` if ``binned``); return the largest neighbour count."""
+def rebuild_neighbours(pos, pos_at_build, n_fluid, n, geometry, grid, binned=False):
+    """Rebuild the Verlet lists of all n particles (the first n_fluid fluid, the rest solid)
+    from a fresh cell list (or from the one in ``grid`` if ``binned``); return the largest
+    list length."""
     (lx, ly, periodic_x, periodic_y, wall_bottom, wall_top, u_wall_bottom, u_wall_top) = geometry
-    (r_list, ncx, ncy, cell_start, cell_particles, cell_of, nbr, nbr_image, nbr_count) = grid
+    (r_list, ncx, ncy, cell_start, cell_particles, cell_of, nbr, nbr_count, side, side_image,
+     side_count, scratch) = grid
     if not binned:
         bin_particles(pos, lx, ly, ncx, ncy, cell_start, cell_particles, cell_of)
-    largest = build_verlet_list(pos, n, lx, ly, periodic_x, periodic_y, wall_bottom, wall_top,
-                                r_list, ncx, ncy, cell_start, cell_particles,
-                                nbr, nbr_image, nbr_count)
+    largest = build_verlet_list(pos, n_fluid, n, lx, ly, periodic_x, periodic_y, wall_bottom,
+                                wall_top, r_list, ncx, ncy, cell_start, cell_particles,
+                                nbr, nbr_count, side, side_image, side_count)
     for i in range(n):
         pos_at_build[i, 0] = pos[i, 0]
         pos_at_build[i, 1] = pos[i, 1]
@@ -165,11 +167,11 @@ def compute_rates(state, n, n_total, physics, geometry, grid):
      continuity, stress, xsph_eps, repulsion, transport_coef, mirror_walls, surface) = physics
     use_summation = continuity is None
     (lx, ly, periodic_x, periodic_y, wall_bottom, wall_top, u_wall_bottom, u_wall_top) = geometry
-    nbr, nbr_image, nbr_count = grid[6], grid[7], grid[8]
+    nbr, nbr_count, side, side_image, side_count, scratch = grid[6:]
     if use_summation:
         summation_density(pos, rho, prs, n, h, mass, lx, ly, periodic_x, periodic_y,
-                          mirror_walls, nbr, nbr_image, nbr_count, rest_density, p0, gamma,
-                          eps1, p_background)
+                          mirror_walls, nbr, nbr_count, side, side_image, side_count, scratch,
+                          rest_density, p0, gamma, eps1, p_background)
     else:
         equation_of_state(rho, prs, n, rest_density, p0, gamma, eps1, p_background)
     if n_total > n:
@@ -180,7 +182,7 @@ def compute_rates(state, n, n_total, physics, geometry, grid):
     fluid_rates(pos, vel, rho, prs, n, mass, h, nu, eta2, body_x, body_y,
                 lx, ly, periodic_x, periodic_y, wall_bottom, wall_top,
                 continuity, stress, xsph_eps, repulsion, transport_coef, mirror_walls,
-                nbr, nbr_image, nbr_count, acc, drho, xsph)
+                nbr, nbr_count, side, side_image, side_count, scratch, acc, drho, xsph)
 
 
 @njit(cache=True)
@@ -201,8 +203,8 @@ def advance(n_steps, dt, state, n, n_total, physics, geometry, grid, skin, guard
      continuity, stress, xsph_eps, repulsion, transport_coef, mirror_walls, surface) = physics
     use_summation = continuity is None
     (lx, ly, periodic_x, periodic_y, wall_bottom, wall_top, u_wall_bottom, u_wall_top) = geometry
-    nbr, nbr_image, nbr_count = grid[6], grid[7], grid[8]
-    max_nbr = nbr.shape[1]
+    nbr, nbr_count, side, side_image, side_count, scratch = grid[6:]
+    max_nbr = min(nbr.shape[1], side.shape[1])
     check_every, max_density_deviation, max_speed = guard
     largest_dev = 0.0
     rebuilds = 0
@@ -217,14 +219,14 @@ def advance(n_steps, dt, state, n, n_total, physics, geometry, grid, skin, guard
                 (r_list, ncx, ncy, cell_start, cell_particles, cell_of) = grid[:6]
                 bin_particles(pos, lx, ly, ncx, ncy, cell_start, cell_particles, cell_of)
                 sort_by_cell(state, n, grid)
-            if rebuild_neighbours(pos, pos_at_build, n_total, geometry, grid,
+            if rebuild_neighbours(pos, pos_at_build, n, n_total, geometry, grid,
                                   sort_particles) > max_nbr:
                 return STATUS_NEIGHBOUR_OVERFLOW, step + 1, largest_dev, rebuilds, -1, 0.0
         if use_summation:
             # density from the new positions replaces the predicted one (and its pressure)
             summation_density(pos, rho_pred, prs, n, h, mass, lx, ly, periodic_x, periodic_y,
-                              mirror_walls, nbr, nbr_image, nbr_count, rest_density, p0,
-                              gamma, eps1, p_background)
+                              mirror_walls, nbr, nbr_count, side, side_image, side_count,
+                              scratch, rest_density, p0, gamma, eps1, p_background)
         if n_total > n:
             fluid_surface_distances(pos, n, surface)
             solid_boundary_values(pos, vel_pred, rho_pred, prs, n, n_total, h, body_x, body_y,
@@ -233,7 +235,7 @@ def advance(n_steps, dt, state, n, n_total, physics, geometry, grid, skin, guard
         fluid_rates(pos, vel_pred, rho_pred, prs, n, mass, h, nu, eta2, body_x, body_y,
                     lx, ly, periodic_x, periodic_y, wall_bottom, wall_top,
                     continuity, stress, xsph_eps, repulsion, transport_coef, mirror_walls,
-                    nbr, nbr_image, nbr_count, acc, drho, xsph)
+                    nbr, nbr_count, side, side_image, side_count, scratch, acc, drho, xsph)
         sum_mean_u += _correct(vel, rho, rho_pred, acc, drho, acc_old, drho_old, n, dt,
                                use_summation) / n
         if (step + 1) % check_every == 0 or step == n_steps - 1:

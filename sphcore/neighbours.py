@@ -1,7 +1,9 @@
 """Neighbour search: a cell-linked list feeding a Verlet list with a skin.
 
 The Verlet list of particle i holds every particle j (and every mirror image of j across a
-wall) closer than the list radius ``r_list = 3h + skin``. Distances are recomputed each step
+wall) closer than the list radius ``r_list = 3h + skin``; each fluid pair is listed once, so
+that the pair loops evaluate it once and update both particles (see
+:func:`build_verlet_list`). Distances are recomputed each step
 from the current positions with the minimum-image convention, so particles may wrap across a
 periodic edge between rebuilds. The list is rebuilt when the largest displacement since the
 last build exceeds skin / 2: then no pair that was outside ``r_list`` can have come closer
@@ -91,20 +93,31 @@ def _cell_range(c, nc, periodic):
 
 @njit(cache=True, parallel=True)
 def build_verlet_list(
-    pos, n_targets, lx, ly, periodic_x, periodic_y, wall_bottom, wall_top,
-    r_list, ncx, ncy, cell_start, cell_particles, nbr, nbr_image, nbr_count,
+    pos, n_fluid, n_targets, lx, ly, periodic_x, periodic_y, wall_bottom, wall_top,
+    r_list, ncx, ncy, cell_start, cell_particles, nbr, nbr_count, side, side_image, side_count,
 ):
-    """Fill the Verlet list of the first n_targets particles; return the largest count.
+    """Fill the Verlet lists of the first n_targets particles; return the largest count.
 
-    A particle whose count exceeds nbr.shape[1] keeps counting without writing, so the caller
-    sees the overflow in the return value and can refuse the list.
+    Fluid particle i (i < n_fluid) gets two lists: ``nbr[i, :nbr_count[i]]`` the fluid
+    particles j > i (each fluid pair once, for the pair loops that update both sides), and
+    ``side[i, :side_count[i]]`` with image codes ``side_image`` the neighbours whose pair
+    updates i only: solid particles, and mirror images of fluid particles (i's own included).
+    Solid particle w (w >= n_fluid) gets its fluid neighbours in ``nbr`` (its boundary
+    values gather from them) and no side list: ``side`` and ``side_count`` have rows for
+    the fluid particles only.
+
+    A list whose count exceeds its width keeps counting without writing, so the caller sees
+    the overflow in the return value and can refuse the list.
     """
     max_nbr = nbr.shape[1]
+    max_side = side.shape[1]
     r2 = r_list * r_list
     csx = lx / ncx
     csy = ly / ncy
     for i in prange(n_targets):
         count = 0
+        count_side = 0
+        fluid_i = i < n_fluid
         xi = pos[i, 0]
         for image in range(3):
             if image == IMAGE_BOTTOM and not (wall_bottom and pos[i, 1] < r_list):
@@ -129,20 +142,50 @@ def build_verlet_list(
                     c = gx * ncy + gy
                     for k in range(cell_start[c], cell_start[c + 1]):
                         j = cell_particles[k]
-                        if image == IMAGE_REAL and j == i:
-                            continue
+                        fluid_j = j < n_fluid
+                        if image == IMAGE_REAL:
+                            # a fluid pair is listed once, with its smaller index
+                            if fluid_i and fluid_j and j <= i:
+                                continue
+                            if not fluid_i and not fluid_j:
+                                continue
                         dx = min_image(xi - pos[j, 0], lx, periodic_x)
                         dy = min_image(yi - pos[j, 1], ly, periodic_y)
                         if dx * dx + dy * dy < r2:
-                            if count < max_nbr:
-                                nbr[i, count] = j
-                                nbr_image[i, count] = image
-                            count += 1
+                            if image == IMAGE_REAL and (fluid_j or not fluid_i):
+                                if count < max_nbr:
+                                    nbr[i, count] = j
+                                count += 1
+                            else:
+                                if count_side < max_side:
+                                    side[i, count_side] = j
+                                    side_image[i, count_side] = image
+                                count_side += 1
         nbr_count[i] = count
+        if fluid_i:
+            side_count[i] = count_side     # the side lists have rows for fluid particles only
     largest = 0
     for i in range(n_targets):
         largest = max(largest, nbr_count[i])
+    for i in range(n_fluid):
+        largest = max(largest, side_count[i])
     return largest
+
+
+def full_pairs(n_fluid, n_targets, nbr, nbr_count, side, side_image, side_count):
+    """Set of (i, j, image) of every pair in the lists of :func:`build_verlet_list`, each
+    fluid pair from both sides (what a search from each particle would find; tests)."""
+    pairs = set()
+    for i in range(n_targets):
+        for k in range(nbr_count[i]):
+            j = int(nbr[i, k])
+            pairs.add((i, j, IMAGE_REAL))
+            if i < n_fluid:
+                pairs.add((j, i, IMAGE_REAL))
+    for i in range(n_fluid):
+        for k in range(side_count[i]):
+            pairs.add((i, int(side[i, k]), int(side_image[i, k])))
+    return pairs
 
 
 @njit(cache=True)

@@ -1,9 +1,9 @@
 """SPH rates of change: continuity, momentum (pressure, artificial stress, Morris viscosity,
-body force, wall repulsion) and the XSPH velocity correction, in one gather pass.
+body force, wall repulsion) and the XSPH velocity correction, in one pair pass.
 
-Each target particle i sums over its Verlet list, so the loop is parallel over i with no
-write races; every pair is evaluated from both sides with antisymmetric formulas, so linear
-momentum is conserved to round-off between real particles.
+Each fluid pair is evaluated once and updates both particles (i's own sum, j's share into a
+per-thread buffer, so the loop is parallel over i with no write races); the formulas are
+antisymmetric, so linear momentum is conserved to round-off between real particles.
 
 Equations (paper section 1, Morris et al. 1997):
   d rho_i/dt = sum_j m_j v_ij . grad_i W_ij
@@ -27,7 +27,7 @@ import math
 
 import numpy as np
 
-from numba import njit, prange
+from numba import config, get_thread_id, njit, prange
 
 from .boundaries import ghost_velocity, lennard_jones
 from .eos import density_from_pressure, pressure
@@ -85,19 +85,37 @@ def equation_of_state(rho, prs, n, rest_density, p0, gamma, eps1, p_background):
 PAIR_LOOP_FASTMATH = {"nnan", "ninf", "nsz", "arcp", "contract", "afn"}
 
 
+# per particle, the sums a pair loop scatters to the other particle of each fluid pair:
+# acceleration x, y, density rate, drift x, y (see :func:`fluid_rates`)
+SCATTER_COLUMNS = 5
+
+
+def scatter_buffer(n_fluid):
+    """Zeroed per-thread sums (threads, n_fluid, SCATTER_COLUMNS) for the pair loops: each
+    thread adds the partner's share of its pairs to its own slice, so the loops need no
+    atomics; the pass after the pair loop reduces over threads and zeroes them again."""
+    return np.zeros((config.NUMBA_NUM_THREADS, n_fluid, SCATTER_COLUMNS))
+
+
 @njit(cache=True, parallel=True, fastmath=PAIR_LOOP_FASTMATH)
 def fluid_rates(
     pos, vel, rho, prs, n_targets, mass, h, nu, eta2, body_x, body_y,
     lx, ly, periodic_x, periodic_y, wall_bottom, wall_top,
     continuity, stress, xsph_eps, repulsion, transport_coef, mirror_walls,
-    nbr, nbr_image, nbr_count,
+    nbr, nbr_count, side, side_image, side_count, scratch,
     acc, drho, xsph,
 ):
     """Fill acc [m/s^2], drho [kg/(m^3 s)] and xsph [m/s] of the first n_targets particles.
 
-    Particles from index n_targets on are solid (skeleton) particles: their vel, rho and prs
-    hold the boundary values of :func:`solid_boundary_values`, so they enter every sum like
-    fluid neighbours, and additionally repel fluid closer than the repulsion cutoff.
+    Each fluid pair is evaluated once (list ``nbr``, partners j > i) and updates both
+    particles: every term of a fluid pair is antisymmetric (acceleration, drift) or
+    symmetric (density rate) in i and j, so j's share is i's with the sign of the pair
+    vectors flipped, added to this thread's slice of ``scratch`` (see
+    :func:`scatter_buffer`). The pairs that update i only are in ``side`` (codes in
+    ``side_image``): particles from index n_targets on are solid (skeleton) particles,
+    whose vel, rho and prs hold the boundary values of :func:`solid_boundary_values`, so
+    they enter every sum like fluid neighbours and additionally repel fluid closer than
+    the repulsion cutoff; and mirror images across walls, with ghost velocities.
 
     mass [kg] per particle (uniform), h smoothing length [m], nu kinematic viscosity [m^2/s],
     eta2 viscosity softening [m^2], body force (body_x, body_y) [N/kg]. prs holds, per
@@ -115,13 +133,15 @@ def fluid_rates(
                       walls and skeleton particles
       transport_coef  p_b dt / 2 [Pa s] of the transport velocity, whose drift is added to
                       xsph
-      mirror_walls    (U_bottom, U_top) [m/s]: the Verlet list holds mirror images (codes
-                      in nbr_image) with ghost velocities (2 U_wall - u, -v); None in a
-                      scene without walls, whose pair loop never reads an image code
+      mirror_walls    (U_bottom, U_top) [m/s]: the side lists hold mirror images with
+                      ghost velocities (2 U_wall - u, -v); None in a scene without walls,
+                      whose pair loop never reads an image code
     """
     inv_h = 1.0 / h
     norm = norm_2d(h)
+    drift_coef = 0.0 if transport_coef is None else transport_coef * mass
     for i in prange(n_targets):
+        thread = get_thread_id()
         xi = pos[i, 0]
         yi = pos[i, 1]
         ui = vel[i, 0]
@@ -137,19 +157,10 @@ def fluid_rates(
         rate = 0.0
         sx = 0.0
         sy = 0.0
-        tx = 0.0
-        ty = 0.0
         for k in range(nbr_count[i]):
             j = nbr[i, k]
-            uj = vel[j, 0]
-            vj = vel[j, 1]
-            yj = pos[j, 1]
-            if mirror_walls is not None:
-                image = nbr_image[i, k]
-                yj = image_y(yj, image, ly)
-                uj, vj = ghost_velocity(uj, vj, image, mirror_walls[0], mirror_walls[1])
             dx = min_image(xi - pos[j, 0], lx, periodic_x)
-            dy = min_image(yi - yj, ly, periodic_y)
+            dy = min_image(yi - pos[j, 1], ly, periodic_y)
             r2 = dx * dx + dy * dy
             # no test of the support: the kernel is exactly zero beyond it, and a branch
             # per pair would be mispredicted once the lattice is sheared (see kernel.py)
@@ -158,18 +169,9 @@ def fluid_rates(
             w, dwdr = w_dw_quintic(r, inv_h, norm)
             gx = dwdr * inv_r * dx
             gy = dwdr * inv_r * dy
-            uij = ui - uj
-            vij = vi - vj
-            fluid_j = j < n_targets
-            if continuity is not None:
-                # skeleton particles do not move: their mirrored velocity is for the
-                # viscous (no-slip) term only, the divergence sees the true velocity 0
-                if fluid_j:
-                    rate += mass * (uij * gx + vij * gy)
-                else:
-                    rate += mass * (ui * gx + vi * gy)
-            pj_rho2 = prs[j, 1]
-            pterm = pi_rho2 + pj_rho2
+            uij = ui - vel[j, 0]
+            vij = vi - vel[j, 1]
+            pterm = pi_rho2 + prs[j, 1]
             if stress is not None:
                 # a select, not a branch: the pressure signs of the pair flip at random
                 # where the pressure is near zero, so a branch would be mispredicted
@@ -177,39 +179,114 @@ def fluid_rates(
                 both_positive = positive_i & (prs[j, 0] > 0.0)
                 rij = stress[0] * pterm if both_positive else rij
                 pterm += rij * _int_power(w * stress[2], stress[1])
-            ax -= mass * pterm * gx
-            ay -= mass * pterm * gy
             # (mu_i + mu_j) / (rho_i rho_j) = nu (1/rho_i + 1/rho_j)
             visc = mass * nu * (inv_rhoi + prs[j, 3]) * r * dwdr / (r2 + eta2)
-            ax += visc * uij
-            ay += visc * vij
+            fx = visc * uij - mass * pterm * gx
+            fy = visc * vij - mass * pterm * gy
+            ax += fx
+            ay += fy
+            scratch[thread, j, 0] -= fx
+            scratch[thread, j, 1] -= fy
+            if continuity is not None:
+                c = mass * (uij * gx + vij * gy)
+                rate += c
+                scratch[thread, j, 2] += c
+            if xsph_eps is not None or transport_coef is not None:
+                dsx = 0.0
+                dsy = 0.0
+                if xsph_eps is not None:
+                    fac = xsph_eps * mass * w / (0.5 * (rhoi + rho[j]))
+                    dsx -= fac * uij
+                    dsy -= fac * vij
+                if transport_coef is not None:
+                    fac = drift_coef * (inv_rhoi2 + prs[j, 4])
+                    dsx -= fac * gx
+                    dsy -= fac * gy
+                sx += dsx
+                sy += dsy
+                scratch[thread, j, 3] -= dsx
+                scratch[thread, j, 4] -= dsy
+        for k in range(side_count[i]):
+            j = side[i, k]
+            uj = vel[j, 0]
+            vj = vel[j, 1]
+            yj = pos[j, 1]
+            if mirror_walls is not None:
+                image = side_image[i, k]
+                yj = image_y(yj, image, ly)
+                uj, vj = ghost_velocity(uj, vj, image, mirror_walls[0], mirror_walls[1])
+            dx = min_image(xi - pos[j, 0], lx, periodic_x)
+            dy = min_image(yi - yj, ly, periodic_y)
+            r2 = dx * dx + dy * dy
+            r = math.sqrt(r2)
+            inv_r = 1.0 / max(r, 1e-300)
+            w, dwdr = w_dw_quintic(r, inv_h, norm)
+            gx = dwdr * inv_r * dx
+            gy = dwdr * inv_r * dy
+            uij = ui - uj
+            vij = vi - vj
+            fluid_j = j < n_targets          # a mirror image of a fluid particle
+            if continuity is not None:
+                # skeleton particles do not move: their mirrored velocity is for the
+                # viscous (no-slip) term only, the divergence sees the true velocity 0
+                if fluid_j:
+                    rate += mass * (uij * gx + vij * gy)
+                else:
+                    rate += mass * (ui * gx + vi * gy)
+            pterm = pi_rho2 + prs[j, 1]
+            if stress is not None:
+                rij = ri + prs[j, 2]
+                both_positive = positive_i & (prs[j, 0] > 0.0)
+                rij = stress[0] * pterm if both_positive else rij
+                pterm += rij * _int_power(w * stress[2], stress[1])
+            visc = mass * nu * (inv_rhoi + prs[j, 3]) * r * dwdr / (r2 + eta2)
+            ax += visc * uij - mass * pterm * gx
+            ay += visc * vij - mass * pterm * gy
             if xsph_eps is not None:
                 if fluid_j:
                     fac = xsph_eps * mass * w / (0.5 * (rhoi + rho[j]))
                     sx -= fac * uij
                     sy -= fac * vij
             if transport_coef is not None:
-                tx += (inv_rhoi2 + prs[j, 4]) * gx
-                ty += (inv_rhoi2 + prs[j, 4]) * gy
+                fac = drift_coef * (inv_rhoi2 + prs[j, 4])
+                sx -= fac * gx
+                sy -= fac * gy
             if repulsion is not None:
                 if not fluid_j:
                     f = lennard_jones(r, repulsion[0], repulsion[1], repulsion[2],
                                       repulsion[3]) * inv_r
                     ax += f * dx
                     ay += f * dy
+        scratch[thread, i, 0] += ax
+        scratch[thread, i, 1] += ay
+        scratch[thread, i, 2] += rate
+        scratch[thread, i, 3] += sx
+        scratch[thread, i, 4] += sy
+    for i in prange(n_targets):
+        ax = body_x
+        ay = body_y
+        rate = 0.0
+        sx = 0.0
+        sy = 0.0
+        for thread in range(scratch.shape[0]):
+            ax += scratch[thread, i, 0]
+            ay += scratch[thread, i, 1]
+            rate += scratch[thread, i, 2]
+            sx += scratch[thread, i, 3]
+            sy += scratch[thread, i, 4]
+            for c in range(SCATTER_COLUMNS):
+                scratch[thread, i, c] = 0.0
         if repulsion is not None:
+            yi = pos[i, 1]
             if wall_bottom:
                 ay += lennard_jones(yi, repulsion[0], repulsion[1], repulsion[2], repulsion[3])
             if wall_top:
                 ay -= lennard_jones(ly - yi, repulsion[0], repulsion[1], repulsion[2],
                                     repulsion[3])
-        acc[i, 0] = ax + body_x
-        acc[i, 1] = ay + body_y
+        acc[i, 0] = ax
+        acc[i, 1] = ay
         if continuity is not None:
             drho[i] = rate
-        if transport_coef is not None:
-            sx -= transport_coef * mass * tx
-            sy -= transport_coef * mass * ty
         xsph[i, 0] = sx
         xsph[i, 1] = sy
 
@@ -329,31 +406,47 @@ def solid_boundary_values(pos, vel, rho, prs, n_fluid, n_total, h, body_x, body_
 
 @njit(cache=True, parallel=True, fastmath=True)
 def summation_density(pos, rho, prs, n, h, mass, lx, ly, periodic_x, periodic_y, mirror_walls,
-                      nbr, nbr_image, nbr_count, rest_density, p0, gamma, eps1, p_background):
+                      nbr, nbr_count, side, side_image, side_count, scratch, rest_density, p0,
+                      gamma, eps1, p_background):
     """rho_i = sum_j m W_ij [kg/m^3] over all neighbours (fluid, solid and wall images) and
     the particle itself, for the first n particles, and prs[i] = :func:`pressure_terms` of
-    the new density (in the same pass: the pressure needs nothing else).
+    the new density (in the pass that reduces the threads' sums: it needs nothing else).
 
-    Depends on positions only, so it cannot drift; the skeleton particles and the mirror
-    images complete the kernel support at solid surfaces and walls. mirror_walls is None
-    in a scene without walls (see :func:`fluid_rates`).
+    Each fluid pair once, W added to both (column 0 of ``scratch``, see
+    :func:`fluid_rates`). Depends on positions only, so it cannot drift; the skeleton
+    particles and the mirror images complete the kernel support at solid surfaces and
+    walls. mirror_walls is None in a scene without walls (see :func:`fluid_rates`).
     """
     inv_h = 1.0 / h
     norm = norm_2d(h)
     self_w = norm * (3.0**5 - 6.0 * 2.0**5 + 15.0)     # W(0)
     for i in prange(n):
+        thread = get_thread_id()
         xi = pos[i, 0]
         yi = pos[i, 1]
-        total = self_w
+        total = 0.0
         for k in range(nbr_count[i]):
             j = nbr[i, k]
-            yj = pos[j, 1]
-            if mirror_walls is not None:
-                yj = image_y(yj, nbr_image[i, k], ly)
             dx = min_image(xi - pos[j, 0], lx, periodic_x)
-            dy = min_image(yi - yj, ly, periodic_y)
+            dy = min_image(yi - pos[j, 1], ly, periodic_y)
             w, _ = w_dw_quintic(math.sqrt(dx * dx + dy * dy), inv_h, norm)  # 0 beyond 3h
             total += w
+            scratch[thread, j, 0] += w
+        for k in range(side_count[i]):
+            j = side[i, k]
+            yj = pos[j, 1]
+            if mirror_walls is not None:
+                yj = image_y(yj, side_image[i, k], ly)
+            dx = min_image(xi - pos[j, 0], lx, periodic_x)
+            dy = min_image(yi - yj, ly, periodic_y)
+            w, _ = w_dw_quintic(math.sqrt(dx * dx + dy * dy), inv_h, norm)
+            total += w
+        scratch[thread, i, 0] += total
+    for i in prange(n):
+        total = self_w
+        for thread in range(scratch.shape[0]):
+            total += scratch[thread, i, 0]
+            scratch[thread, i, 0] = 0.0
         rho[i] = mass * total
         (prs[i, 0], prs[i, 1], prs[i, 2], prs[i, 3],
          prs[i, 4]) = pressure_terms(rho[i], rest_density, p0, gamma, eps1, p_background)

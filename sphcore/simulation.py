@@ -370,10 +370,14 @@ class Solver:
                          float(scene.u_wall_bottom), float(scene.u_wall_top))
         ncx, ncy = grid_shape(scene.lx, scene.ly, r_list)
         max_nbr = int(math.ceil(1.6 * math.pi * (r_list / dx) ** 2)) + 8
+        # fluid pairs once (about half the neighbours) in nbr; solid targets list all their
+        # fluid neighbours there, and a fluid particle's side list (solid neighbours,
+        # mirror images) can hold as many
         self.grid = (float(r_list), int(ncx), int(ncy), np.zeros(ncx * ncy + 1, np.int64),
                      np.zeros(n_total, np.int64), np.zeros(n_total, np.int64),
-                     np.zeros((n_total, max_nbr), np.int32),
-                     np.zeros((n_total, max_nbr), np.int8), np.zeros(n_total, np.int32))
+                     np.zeros((n_total, max_nbr), np.int32), np.zeros(n_total, np.int32),
+                     np.zeros((n, max_nbr), np.int32), np.zeros((n, max_nbr), np.int8),
+                     np.zeros(n, np.int32), physics.scatter_buffer(n))
         self.guard = (int(scheme.check_every), float(scheme.max_density_deviation),
                       float(scheme.max_mach * self.sound_speed))
         self._validate_output_times()
@@ -415,7 +419,7 @@ class Solver:
         ctl, n = self.control, self.scene.n_fluid
         state = self.state
         pos, vel, rho = state[0], state[1], state[2]
-        integrator.rebuild_neighbours(pos, state[11], self.n_total, self.geometry, self.grid)
+        integrator.rebuild_neighbours(pos, state[11], n, self.n_total, self.geometry, self.grid)
         integrator.compute_rates(state, n, self.n_total, self.physics, self.geometry,
                                  self.grid)
         if ctl.stop == "steps":

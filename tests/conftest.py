@@ -34,7 +34,8 @@ def rates(solver):
     from sphcore import integrator
 
     st = solver.state
-    integrator.rebuild_neighbours(st[0], st[11], solver.n_total, solver.geometry, solver.grid)
+    integrator.rebuild_neighbours(st[0], st[11], solver.scene.n_fluid, solver.n_total,
+                                  solver.geometry, solver.grid)
     integrator.compute_rates(st, solver.scene.n_fluid, solver.n_total, solver.physics,
                              solver.geometry, solver.grid)
     return st[3], st[4], st[5]

@@ -11,13 +11,18 @@ def _verlet_pairs(pos, lx, ly, px, py, wb, wt, radius):
     cell_particles = np.zeros(n, np.int64)
     nb.bin_particles(pos, lx, ly, ncx, ncy, cell_start, cell_particles, np.zeros(n, np.int64))
     nbr = np.zeros((n, 200), np.int32)
-    img = np.zeros((n, 200), np.int8)
     cnt = np.zeros(n, np.int32)
-    largest = nb.build_verlet_list(pos, n, lx, ly, px, py, wb, wt, radius, ncx, ncy,
-                                   cell_start, cell_particles, nbr, img, cnt)
+    side = np.zeros((n, 200), np.int32)
+    img = np.zeros((n, 200), np.int8)
+    side_cnt = np.zeros(n, np.int32)
+    largest = nb.build_verlet_list(pos, n, n, lx, ly, px, py, wb, wt, radius, ncx, ncy,
+                                   cell_start, cell_particles, nbr, cnt, side, img, side_cnt)
     assert largest <= 200
-    pairs = {(i, int(nbr[i, k]), int(img[i, k])) for i in range(n) for k in range(cnt[i])}
-    assert len(pairs) == cnt.sum(), "a pair was listed twice"
+    # each fluid pair once, from its smaller index; the side lists hold images only here
+    assert all(nbr[i, k] > i for i in range(n) for k in range(cnt[i]))
+    assert all(img[i, k] != nb.IMAGE_REAL for i in range(n) for k in range(side_cnt[i]))
+    pairs = nb.full_pairs(n, n, nbr, cnt, side, img, side_cnt)
+    assert len(pairs) == 2 * cnt.sum() + side_cnt.sum(), "a pair was listed twice"
     return pairs
 
 
@@ -47,6 +52,29 @@ def test_small_periodic_grid_has_no_duplicate_pairs():
     pos = rng.uniform(0, 1.0, size=(80, 2))
     got = _verlet_pairs(pos, 1.0, 1.0, True, True, False, False, 0.45)
     assert got == nb.brute_force_pairs(pos, 80, 1.0, 1.0, True, True, False, False, 0.45)
+
+
+def test_verlet_lists_with_solid_particles():
+    # fluid-solid pairs go to the fluid particle's side list (they update it only), a solid
+    # particle lists its fluid neighbours, and solid-solid pairs are not listed
+    rng = np.random.default_rng(3)
+    n, n_fluid, radius = 300, 200, 0.13
+    pos = rng.uniform(0, 1.0, size=(n, 2))
+    ncx, ncy = nb.grid_shape(1.0, 1.0, radius)
+    cell_start = np.zeros(ncx * ncy + 1, np.int64)
+    cell_particles = np.zeros(n, np.int64)
+    nb.bin_particles(pos, 1.0, 1.0, ncx, ncy, cell_start, cell_particles, np.zeros(n, np.int64))
+    nbr, cnt = np.zeros((n, 200), np.int32), np.zeros(n, np.int32)
+    side, img = np.zeros((n_fluid, 200), np.int32), np.zeros((n_fluid, 200), np.int8)
+    side_cnt = np.zeros(n_fluid, np.int32)
+    nb.build_verlet_list(pos, n_fluid, n, 1.0, 1.0, True, True, False, False, radius, ncx, ncy,
+                         cell_start, cell_particles, nbr, cnt, side, img, side_cnt)
+    assert all(side[i, k] >= n_fluid for i in range(n_fluid) for k in range(side_cnt[i]))
+    assert all(nbr[w, k] < n_fluid for w in range(n_fluid, n) for k in range(cnt[w]))
+    want = {(i, j, m) for i, j, m in nb.brute_force_pairs(pos, n, 1.0, 1.0, True, True, False,
+                                                           False, radius)
+            if i < n_fluid or j < n_fluid}
+    assert nb.full_pairs(n_fluid, n, nbr, cnt, side, img, side_cnt) == want
 
 
 def test_min_image_and_mirror():

@@ -45,7 +45,8 @@ def test_continuity_sees_solid_particles_at_rest(config):
                     Control(stop="steps", steps=1, sample_interval=1e-3))
     n = scene.n_fluid
     st = solver.state
-    integrator.rebuild_neighbours(st[0], st[11], solver.n_total, solver.geometry, solver.grid)
+    integrator.rebuild_neighbours(st[0], st[11], n, solver.n_total, solver.geometry,
+                                  solver.grid)
     from sphcore.physics import fluid_rates
 
     st[1][n:] = np.random.default_rng(1).normal(size=(solver.n_total - n, 2))
@@ -53,8 +54,7 @@ def test_continuity_sees_solid_particles_at_rest(config):
      transport_coef, mirror_walls, _) = solver.physics
     fluid_rates(st[0], st[1], st[2], st[10], n, mass, h, nu, eta2, bx, by,
                 *solver.geometry[:6], continuity, stress, xsph_eps, repulsion,
-                transport_coef, mirror_walls, solver.grid[6], solver.grid[7],
-                solver.grid[8], st[3], st[4], st[5])
+                transport_coef, mirror_walls, *solver.grid[6:], st[3], st[4], st[5])
     assert np.abs(st[4][:n]).max() == 0.0
 
 
@@ -202,13 +202,13 @@ def test_distance_no_slip_extrapolates_a_linear_wall_profile_exactly(config):
         solver = Solver(scene, _scheme(config, no_slip=mode),
                         Control(stop="steps", steps=1, sample_interval=1e-3))
         st, n = solver.state, scene.n_fluid
-        integrator.rebuild_neighbours(st[0], st[11], solver.n_total, solver.geometry,
+        integrator.rebuild_neighbours(st[0], st[11], n, solver.n_total, solver.geometry,
                                       solver.grid)
         ph, g = solver.physics, solver.geometry
         fluid_surface_distances(st[0], n, ph[-1])
         solid_boundary_values(st[0], st[1], st[2], st[10], n, solver.n_total, ph[1], ph[4],
                               ph[5], ph[6], ph[7], ph[8], ph[9], ph[10], g[0], g[1], g[2],
-                              g[3], solver.grid[6], solver.grid[8], ph[-1])
+                              g[3], solver.grid[6], solver.grid[7], ph[-1])
         result[mode] = st[1][n:, 0].copy()
     sx, sy = scene.solid_positions[:, 0], scene.solid_positions[:, 1]
     depth = -geometry.distance_to_solid(sx, sy)

@@ -80,6 +80,55 @@ def test_momentum_conserved_in_periodic_box(config):
     assert result.list_rebuilds > 0   # the run exercised Verlet-list rebuilds
 
 
+def test_pair_loop_equals_a_direct_sum_over_all_pairs(config):
+    # the loop evaluates each fluid pair once and gives the partner its share; against the
+    # formulas summed directly over every ordered pair (numpy, O(N^2)) on a disordered
+    # periodic box with every term on and the continuity density
+    from sphcore.kernel import dw_quintic, w_quintic
+
+    scene = scenes.periodic_box(10, 1e-3)
+    rng = np.random.default_rng(5)
+    dx = scene.spacing
+    scene.positions[:] = np.mod(scene.positions + rng.uniform(-0.2, 0.2, scene.positions.shape)
+                                * dx, 1e-3)
+    scene.velocities[:] = rng.normal(0, 1e-3, scene.velocities.shape)
+    scene.velocity_scale = 3e-3
+    scheme = _scheme(config, xsph=True, artificial_stress=True, transport_velocity=True,
+                     density="continuity")
+    solver = Solver(scene, scheme, Control(stop="steps", steps=1, sample_interval=1e-3))
+    n = scene.n_fluid
+    solver.state[2][:] = 1000.0 * (1.0 + rng.uniform(-0.01, 0.01, n))
+    acc, drho, drift = (a.copy() for a in rates(solver))
+    (mass, h, nu, eta2, bx, by, _, _, _, _, _, _, stress, xsph_eps, _, tcoef, _,
+     _) = solver.physics
+    pos, vel, rho, prs = (solver.state[k] for k in (0, 1, 2, 10))
+    d = pos[:, None, :] - pos[None, :, :]
+    d -= 1e-3 * np.round(d / 1e-3)
+    r = np.hypot(d[..., 0], d[..., 1])
+    np.fill_diagonal(r, np.inf)
+    w = np.vectorize(lambda q: w_quintic(q, h) if np.isfinite(q) else 0.0)(r)
+    dw = np.vectorize(lambda q: dw_quintic(q, h) if np.isfinite(q) else 0.0)(r)
+    grad = dw[..., None] * d / np.where(np.isfinite(r), r, 1.0)[..., None]
+    v = vel[:, None, :] - vel[None, :, :]
+    p, p_rho2, rcoef = prs[:, 0], prs[:, 1], prs[:, 2]
+    pterm = p_rho2[:, None] + p_rho2[None, :]
+    both = (p[:, None] > 0) & (p[None, :] > 0)
+    rij = np.where(both, stress[0] * pterm, rcoef[:, None] + rcoef[None, :])
+    pterm = pterm + rij * (w * stress[2]) ** stress[1]
+    finite_r = np.where(np.isfinite(r), r, 0.0)
+    visc = mass * nu * (1 / rho[:, None] + 1 / rho[None, :]) * finite_r * dw / (finite_r**2
+                                                                                + eta2)
+    want_acc = (-mass * (pterm[..., None] * grad).sum(1) + (visc[..., None] * v).sum(1)
+                + [bx, by])
+    want_drho = mass * (v * grad).sum(2).sum(1)
+    fac = xsph_eps * mass * w / (0.5 * (rho[:, None] + rho[None, :]))
+    inv2 = 1 / rho**2
+    want_drift = (-(fac[..., None] * v).sum(1)
+                  - tcoef * mass * ((inv2[:, None] + inv2[None, :])[..., None] * grad).sum(1))
+    for got, want in ((acc, want_acc), (drho, want_drho), (drift, want_drift)):
+        assert np.abs(got[:n] - want).max() < 1e-9 * np.abs(want).max()
+
+
 def test_early_poiseuille_profile_matches_series(config):
     sph = scheme_config(config, config["study_scheme"])
     rc = dict(config["run_control"], stop="time", end_time=0.1)

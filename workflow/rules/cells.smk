@@ -43,6 +43,40 @@ rule sph_cell:
         "../scripts/sph_cell.py"
 
 
+use rule sph_cell as sph_cell_smoothing with:
+    # the same run at cells.sph.smoothing_check.smoothing_length_ratio
+    output:
+        record="results/sph/cells/{cell}_n{resolution}_h{ratio}.json",
+        profiles="results/sph/cells/{cell}_n{resolution}_h{ratio}_profiles.csv",
+        history="results/sph/cells/{cell}_n{resolution}_h{ratio}_history.csv",
+        particles="results/sph/cells/{cell}_n{resolution}_h{ratio}_particles.npz",
+    log:
+        "results/logs/sph/cells/{cell}_n{resolution}_h{ratio}.log",
+    benchmark:
+        "results/benchmarks/sph/cells/{cell}_n{resolution}_h{ratio}.tsv"
+    wildcard_constraints:
+        cell="|".join(CELLS),
+        ratio=r"[0-9.]+",
+    params:
+        geometry=lambda w: {
+            "size": config["cells"]["size"],
+            w.cell: config["cells"][w.cell],
+            "porosity_tolerance": config["cells"]["porosity_tolerance"],
+        },
+        body_force=config["cells"]["body_force"],
+        profile_points=config["cells"]["profile_points"],
+        fluid=config["fluid"],
+        sph=lambda w: dict(
+            sph_scheme(STUDY_SCHEME), smoothing_length_ratio=float(w.ratio)
+        ),
+        scheme_name=STUDY_SCHEME,
+        run_control=run_control_with(CELL_SPH["run_control"]),
+        average_time=CELL_SPH["average_time"],
+        profile_snapshots=CELL_SPH["profile_snapshots"],
+        min_throat_spacings=CELL_SPH["min_throat_spacings"],
+        code=SPH_CODE,
+
+
 rule fem_cell_lattice:
     input:
         script=workflow.source_path("../scripts/fem_cell_lattice.py"),
@@ -92,6 +126,7 @@ rule compare_cell:
             "results/fem/{{cell}}/lattice_n{resolution}.json",
             resolution=CELL_SPH["resolutions"],
         ),
+        smoothing_check=lambda w: smoothing_check_runs(w.cell),
     output:
         record="results/cells/{cell}.json",
         table="results/cells/{cell}.csv",

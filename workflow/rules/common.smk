@@ -65,3 +65,18 @@ def previous_force_state(wildcards):
     return {
         "previous": f"results/media/{wildcards.medium}/sph_b{smaller[-1]}_particles.npz"
     }
+
+
+SMOOTHING_CHECK = config["cells"]["sph"].get(
+    "smoothing_check", {"cells": [], "resolutions": [], "smoothing_length_ratio": 1.0}
+)
+
+
+def smoothing_check_runs(cell):
+    """The records of a cell's runs at the larger smoothing length (none for other cells)."""
+    if cell not in SMOOTHING_CHECK["cells"]:
+        return []
+    return [
+        f"results/sph/cells/{cell}_n{n}_h{SMOOTHING_CHECK['smoothing_length_ratio']:g}.json"
+        for n in SMOOTHING_CHECK["resolutions"]
+    ]

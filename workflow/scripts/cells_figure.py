@@ -47,6 +47,11 @@ for k, (name, rec) in enumerate(zip(cells, records)):
               mfc="none", label=f"{name}: vs FEM on the lattice staircase")
     ax.loglog(res["resolution"], 100 * res["scatter"], ":", color=f"C{k}",
               label=f"{name}: time scatter of <u>")
+    if rec.get("smoothing_check"):
+        chk = pd.DataFrame(rec["smoothing_check"])
+        ratio = chk["smoothing_length_ratio"].iloc[0]
+        ax.loglog(chk["resolution"], 100 * chk["k_rel_diff"].abs(), "^-.", color=f"C{k}",
+                  label=f"{name}: |k_SPH - k_FEM| / k_FEM at h = {ratio:g} dx")
     ax2.loglog(res["resolution"], 100 * res["profile_l2_mid"], "o-", color=f"C{k}",
                label=f"{name}, x = L/2")
     ax2.loglog(res["resolution"], 100 * res["profile_l2_outlet"], "s--", color=f"C{k}",

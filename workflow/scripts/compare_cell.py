@@ -60,5 +60,19 @@ record = {
     "profile_l2_rel_error": chosen["profile_l2_rel_error"],
     "resolutions": sorted(rows, key=lambda r: r["resolution"]),
 }
+# the same cell at a larger h / dx, against the same FEM
+record["smoothing_check"] = []
+for path in smk.input.smoothing_check:
+    run = io.read_json(path)
+    check = {"resolution": run["resolution"], "smoothing_length_ratio": run["smoothing_length_ratio"],
+             "k_sph": run["k_darcy"],
+             "k_rel_diff": (run["k_darcy"] - fem["fem"]["k_darcy"]) / fem["fem"]["k_darcy"],
+             "scatter": run["scatter"], "steady_time": run["steady_time"], "steps": run["steps"],
+             "wall_s": run["wall_s"], "particles": run["particles"]}
+    record["smoothing_check"].append(check)
+    log.info("%s n = %d at h = %g dx: k %.6g m^2 (%+.3f%% against FEM), %.1f s", fem["cell"],
+             check["resolution"], check["smoothing_length_ratio"], check["k_sph"],
+             100 * check["k_rel_diff"], check["wall_s"])
+record["smoothing_check"].sort(key=lambda c: c["resolution"])
 io.write_dataframe(smk.output.table, pd.DataFrame(record["resolutions"]))
 io.write_json(smk.output.record, record)

@@ -115,6 +115,21 @@ if cells:
         + (figure(figures["fem_square_array"], "square-array drag vs Sangani & Acrivos")
            if "fem_square_array" in figures else ""))
 
+def smoothing_table(cells):
+    """The cells' runs at a larger h / dx (cells.sph.smoothing_check), if any."""
+    rows = [[name, c["resolution"], f"{c['smoothing_length_ratio']:g}", num(c["k_sph"], 6),
+             f"{100 * c['k_rel_diff']:+.2f}%", f"{100 * c['scatter']:.2f}%",
+             f"{c['steady_time']:.2f}", c["steps"], f"{c['wall_s']:.1f}"]
+            for name, cell in cells.items() for c in cell.get("smoothing_check", [])]
+    if not rows:
+        return ""
+    return ("<p>Smoothing-length check: the same runs at a larger h / dx, against the same "
+            "FEM. SPH's operators at a fixed h / dx keep an error of their own as dx -> 0; "
+            "a larger h / dx makes it smaller.</p>"
+            + table(["cell", "across", "h / dx", "k SPH [m^2]", "k difference", "scatter",
+                     "steady at [s]", "steps", "wall [s]"], rows))
+
+
 if cells and all("sph" in c for c in cells.values()):
     rows = []
     for name, c in cells.items():
@@ -129,7 +144,8 @@ if cells and all("sph" in c for c in cells.values()):
     sections.append(
         "<h2>SPH against FEM on the regular cells (paper figure 3)</h2><p>SPH scheme "
         f"<code>{html.escape(scheme_name)}</code>: summation density, transport velocity "
-        "(Adami et al. 2013), solid skeleton particles with Adami (2012) no-slip values. Each "
+        "(Adami et al. 2013), solid skeleton particles with the no-slip extrapolated through "
+        "zero at the true surface (sph.no_slip). Each "
         "run goes to steady state and is then averaged; k = nu U / b with U the superficial "
         "velocity. Profile differences are ||u_SPH - u_FEM||_2 / ||u_FEM||_2 over the "
         "line's points. Scatter: the relative standard deviation of the mean velocity over "
@@ -142,6 +158,7 @@ if cells and all("sph" in c for c in cells.values()):
                  "k difference", "k FEM, lattice staircase [m^2]", "difference to it",
                  "scatter", "L2 x = L/2", "L2 x = L", "steady at [s]",
                  "steps", "wall [s]"], rows)
+        + smoothing_table(cells)
         + "".join(figure(figures[n], c) for n, c in
                   (("cells_profiles", "SPH vs FEM u_x(y) (paper figure 3)"),
                    ("cells_convergence", "SPH - FEM differences against resolution"),

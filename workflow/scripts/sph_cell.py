@@ -44,6 +44,7 @@ except (SimulationDiverged, NotSteady) as err:
     log.error("%s", err)
     sys.exit(1)
 record.update(cell=cell.name, porosity=cell.porosity, body_force=p.body_force,
+              smoothing_length_ratio=scheme.smoothing_length_ratio,
               scheme_name=p.scheme_name, compile_s=compile_s, threads=threads)
 io.write_dataframe(smk.output.profiles, pd.DataFrame(
     {"y": profiles["y"], "u_mid": profiles["mid"], "u_outlet": profiles["outlet"]}))
