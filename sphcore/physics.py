@@ -85,6 +85,34 @@ def equation_of_state(rho, prs, n, rest_density, p0, gamma, eps1, p_background):
 PAIR_LOOP_FASTMATH = {"nnan", "ninf", "nsz", "arcp", "contract", "afn"}
 
 
+@njit(cache=True, inline="always")
+def _pair_force(dx, dy, uij, vij, inv_h, norm, mass, nu, eta2, pi_rho2, ri, positive_i,
+                inv_rhoi, pj, pj_rho2, rj, inv_rhoj, stress):
+    """Pressure (with artificial stress) and viscous acceleration [m/s^2] of pair (i, j) on
+    i, at separation (dx, dy) [m] and relative velocity (uij, vij) [m/s]; also W [1/m^2],
+    grad_i W [1/m^3], r [m] and 1/r [1/m] for the other terms. j's share of a fluid pair is minus
+    the acceleration."""
+    r2 = dx * dx + dy * dy
+    # no test of the support: the kernel is exactly zero beyond it, and a branch per pair
+    # would be mispredicted once the lattice is sheared (see kernel.py)
+    r = math.sqrt(r2)
+    inv_r = 1.0 / max(r, 1e-300)     # coincident particles: a zero gradient
+    w, dwdr = w_dw_quintic(r, inv_h, norm)
+    gx = dwdr * inv_r * dx
+    gy = dwdr * inv_r * dy
+    pterm = pi_rho2 + pj_rho2
+    if stress is not None:
+        # a select, not a branch: the pressure signs of the pair flip at random where the
+        # pressure is near zero, so a branch would be mispredicted
+        rij = ri + rj
+        both_positive = positive_i & (pj > 0.0)
+        rij = stress[0] * pterm if both_positive else rij
+        pterm += rij * _int_power(w * stress[2], stress[1])
+    # (mu_i + mu_j) / (rho_i rho_j) = nu (1/rho_i + 1/rho_j)
+    visc = mass * nu * (inv_rhoi + inv_rhoj) * r * dwdr / (r2 + eta2)
+    return visc * uij - mass * pterm * gx, visc * vij - mass * pterm * gy, w, gx, gy, r, inv_r
+
+
 # per particle, the sums a pair loop scatters to the other particle of each fluid pair:
 # acceleration x, y, density rate, drift x, y (see :func:`fluid_rates`)
 SCATTER_COLUMNS = 5
@@ -161,28 +189,11 @@ def fluid_rates(
             j = nbr[i, k]
             dx = min_image(xi - pos[j, 0], lx, periodic_x)
             dy = min_image(yi - pos[j, 1], ly, periodic_y)
-            r2 = dx * dx + dy * dy
-            # no test of the support: the kernel is exactly zero beyond it, and a branch
-            # per pair would be mispredicted once the lattice is sheared (see kernel.py)
-            r = math.sqrt(r2)
-            inv_r = 1.0 / max(r, 1e-300)     # coincident particles: a zero gradient
-            w, dwdr = w_dw_quintic(r, inv_h, norm)
-            gx = dwdr * inv_r * dx
-            gy = dwdr * inv_r * dy
             uij = ui - vel[j, 0]
             vij = vi - vel[j, 1]
-            pterm = pi_rho2 + prs[j, 1]
-            if stress is not None:
-                # a select, not a branch: the pressure signs of the pair flip at random
-                # where the pressure is near zero, so a branch would be mispredicted
-                rij = ri + prs[j, 2]
-                both_positive = positive_i & (prs[j, 0] > 0.0)
-                rij = stress[0] * pterm if both_positive else rij
-                pterm += rij * _int_power(w * stress[2], stress[1])
-            # (mu_i + mu_j) / (rho_i rho_j) = nu (1/rho_i + 1/rho_j)
-            visc = mass * nu * (inv_rhoi + prs[j, 3]) * r * dwdr / (r2 + eta2)
-            fx = visc * uij - mass * pterm * gx
-            fy = visc * vij - mass * pterm * gy
+            fx, fy, w, gx, gy, _, _ = _pair_force(
+                dx, dy, uij, vij, inv_h, norm, mass, nu, eta2, pi_rho2, ri, positive_i,
+                inv_rhoi, prs[j, 0], prs[j, 1], prs[j, 2], prs[j, 3], stress)
             ax += fx
             ay += fy
             scratch[thread, j, 0] -= fx
@@ -217,14 +228,13 @@ def fluid_rates(
                 uj, vj = ghost_velocity(uj, vj, image, mirror_walls[0], mirror_walls[1])
             dx = min_image(xi - pos[j, 0], lx, periodic_x)
             dy = min_image(yi - yj, ly, periodic_y)
-            r2 = dx * dx + dy * dy
-            r = math.sqrt(r2)
-            inv_r = 1.0 / max(r, 1e-300)
-            w, dwdr = w_dw_quintic(r, inv_h, norm)
-            gx = dwdr * inv_r * dx
-            gy = dwdr * inv_r * dy
             uij = ui - uj
             vij = vi - vj
+            fx, fy, w, gx, gy, r, inv_r = _pair_force(
+                dx, dy, uij, vij, inv_h, norm, mass, nu, eta2, pi_rho2, ri, positive_i,
+                inv_rhoi, prs[j, 0], prs[j, 1], prs[j, 2], prs[j, 3], stress)
+            ax += fx
+            ay += fy
             fluid_j = j < n_targets          # a mirror image of a fluid particle
             if continuity is not None:
                 # skeleton particles do not move: their mirrored velocity is for the
@@ -233,15 +243,6 @@ def fluid_rates(
                     rate += mass * (uij * gx + vij * gy)
                 else:
                     rate += mass * (ui * gx + vi * gy)
-            pterm = pi_rho2 + prs[j, 1]
-            if stress is not None:
-                rij = ri + prs[j, 2]
-                both_positive = positive_i & (prs[j, 0] > 0.0)
-                rij = stress[0] * pterm if both_positive else rij
-                pterm += rij * _int_power(w * stress[2], stress[1])
-            visc = mass * nu * (inv_rhoi + prs[j, 3]) * r * dwdr / (r2 + eta2)
-            ax += visc * uij - mass * pterm * gx
-            ay += visc * vij - mass * pterm * gy
             if xsph_eps is not None:
                 if fluid_j:
                     fac = xsph_eps * mass * w / (0.5 * (rhoi + rho[j]))
