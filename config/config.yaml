@@ -9,9 +9,12 @@ fluid:
 sph:
   smoothing_length_ratio: 1.1    # h / dx (paper: 1.1, fixed)
   skin_ratio: 0.2                # Verlet-list skin / h; list rebuilt after skin/2 of motion
-  # re-sort fluid particles by cell at each list rebuild, for memory locality; measured
-  # no gain up to 80 x 80 (6,400 particles: the state fits in cache), so off
-  sort_by_cell: false
+  # re-sort fluid particles by cell at each list rebuild, for memory locality: the flow
+  # round an obstacle mixes the particles, and without it a cell run slows as it goes
+  # (cylinder 128: 301 steps/s at the start, 179 at the end); with it the cylinder cell
+  # runs 1.2x faster at 64 and 1.25x at 128 over its first 0.12 s. Off in the channels
+  # (channel_overrides), whose particles keep their rows: no gain measured there
+  sort_by_cell: true
   viscosity_softening: 0.01      # eta^2 / h^2 in the Morris viscous term (paper: 0.01)
   density: continuity            # continuity (paper) | summation (rho = sum m W)
   equation_of_state:
@@ -106,6 +109,7 @@ study_scheme: corrected
 # 0.1117% with them, 0.1118% without; the channel stability study runs this scheme and
 # switches each term back on to show that none of them changes the result.
 channel_overrides:
+  sort_by_cell: false
   artificial_stress: {enabled: false}
   xsph: {enabled: false}
   wall_repulsion: {enabled: false}

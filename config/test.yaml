@@ -57,6 +57,7 @@ cells:
     run_control: {steady_tolerance: 2.0e-2, max_time: 1.0}
     average_time: 0.05
     profile_snapshots: 2
+    smoothing_check: {cells: [cylinder], smoothing_length_ratio: 1.3, resolutions: [16, 24]}
 media:
   resolution: 32
   berea: {fem_rasters: [64, 128]}

@@ -117,6 +117,11 @@ def _semantic_problems(config):
     if cs["resolution"] not in cs["resolutions"]:
         problems.append(f"cells.sph.resolution = {cs['resolution']} is not allowed; allowed: "
                         f"one of cells.sph.resolutions {cs['resolutions']}")
+    for r in cs["smoothing_check"]["resolutions"]:
+        if r not in cs["resolutions"]:
+            problems.append(f"cells.sph.smoothing_check.resolutions contains {r}, which is not "
+                            f"allowed; allowed: values of cells.sph.resolutions "
+                            f"{cs['resolutions']} (the check is set beside those runs)")
     med = config["media"]
     wanted = [med["resolution"] * 2**k for k in (1, 2)]
     if med["berea"]["fem_rasters"] != wanted:

@@ -218,7 +218,7 @@ def brute_force_pairs(pos, n_targets, lx, ly, periodic_x, periodic_y, wall_botto
             for j in range(n):
                 if image == IMAGE_REAL and i == j:
                     continue
-                yj = pos[j, 1] if image == 0 else (-pos[j, 1] if image == 1 else 2 * ly - pos[j, 1])
+                yj = image_y(pos[j, 1], image, ly)
                 dx = pos[i, 0] - pos[j, 0]
                 dy = pos[i, 1] - yj
                 if periodic_x:

@@ -69,30 +69,41 @@ def guard_raster(geometry, spacing, depth):
     return inside
 
 
-def surface_distance(geometry, spacing, refine=8):
+def surface_distance(geometry, spacing, refine=8, reach=None):
     """Signed distance [m] to the solid surface, negative inside, at the points
-    ((i + 1/2) spacing, (j + 1/2) spacing), as an array [j, i].
+    ((i + 1/2) spacing, (j + 1/2) spacing), as an array [j, i]; with ``reach`` [m] clipped
+    to [-reach, reach] (the no-slip reads it within a few h of the surface only).
 
     Exact where the geometry has a signed distance (``distance_to_solid`` of a
     ``PeriodicCell``: circles, rectangles); otherwise (an image) from periodic Euclidean
     distance transforms of the solid mask sampled `refine` times finer, accurate to about
-    spacing / refine.
+    spacing / refine. The transforms run on the mask wrapped round by ``reach`` (exact
+    within it: the nearest sample of the other phase is no farther), or, without a reach, on
+    3 x 3 tiles of it: 7x fewer samples at 64 across, which made the Berea scene at 128
+    across take 73 s to build.
     """
     nx = int(round(geometry.lx / spacing))
     ny = int(round(geometry.ly / spacing))
+    limit = np.inf if reach is None else reach
     if hasattr(geometry, "distance_to_solid"):
         X, Y = np.meshgrid((np.arange(nx) + 0.5) * spacing, (np.arange(ny) + 0.5) * spacing)
-        return np.asarray(geometry.distance_to_solid(X, Y), dtype=float)
+        return np.clip(np.asarray(geometry.distance_to_solid(X, Y), dtype=float),
+                       -limit, limit)
     fine = spacing / refine
     fx, fy = nx * refine, ny * refine
     X, Y = np.meshgrid((np.arange(fx) + 0.5) * fine, (np.arange(fy) + 0.5) * fine)
     solid = np.asarray(geometry.solid_mask(X, Y), dtype=bool)
-    tiled = np.tile(solid, (3, 3))
+    if reach is None:
+        py, px = fy, fx
+        padded = np.tile(solid, (3, 3))
+    else:
+        py = px = int(math.ceil(reach / fine)) + 2
+        padded = np.pad(solid, ((py, py), (px, px)), mode="wrap")
     # distance from each sample to the nearest sample of the other phase, minus half a
     # sample: the surface lies between the two
-    inside = ndimage.distance_transform_edt(tiled)[fy:2 * fy, fx:2 * fx]
-    outside = ndimage.distance_transform_edt(~tiled)[fy:2 * fy, fx:2 * fx]
-    signed = np.where(solid, -(inside - 0.5), outside - 0.5) * fine
+    inside = ndimage.distance_transform_edt(padded)[py:py + fy, px:px + fx]
+    outside = ndimage.distance_transform_edt(~padded)[py:py + fy, px:px + fx]
+    signed = np.clip(np.where(solid, -(inside - 0.5), outside - 0.5) * fine, -limit, limit)
     # the sample of the fine raster nearest each coarse point
     return signed[refine // 2::refine, refine // 2::refine][:ny, :nx].copy()
 
@@ -124,7 +135,10 @@ def porous_cell(geometry, resolution, body_force, viscosity, smoothing_length_ra
     scene.solid_raster = guard_raster(geometry, 0.5 * dx, 0.5 * dx)
     scene.raster_spacing = 0.5 * dx
     scene.surface_spacing = 0.25 * dx
-    scene.surface_distance = surface_distance(geometry, scene.surface_spacing)
+    # read at solid particles (at most SUPPORT h deep) and at their fluid neighbours (within
+    # SUPPORT h of them, so at most as far from the surface)
+    scene.surface_distance = surface_distance(geometry, scene.surface_spacing,
+                                              reach=2.0 * SUPPORT * h)
     scene.extra.update(lattice_porosity=float(1.0 - solid.mean()),
                        geometry_porosity=float(geometry.porosity),
                        solid_particles_dropped=int(solid.sum() - keep.sum()))

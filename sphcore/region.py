@@ -114,8 +114,8 @@ def default_scenes(config):
             ("paper", cfgmod.scheme(config, "paper"), [v["resolution"]])):
         scheme = Scheme.from_config(fluid, sph)
         for n in resolutions:
-            out.append((f"poiseuille {n} ({name})", scenes.poiseuille_channel(
-                n, v["width"], v["poiseuille"]["body_force"], nu), scheme, sample, name == "study"))
+            channel = scenes.poiseuille_channel(n, v["width"], v["poiseuille"]["body_force"], nu)
+            out.append((f"poiseuille {n} ({name})", channel, scheme, sample, name == "study"))
             out.append((f"couette {n} ({name})", scenes.couette_channel(
                 n, v["width"], v["couette"]["wall_velocity"]), scheme, sample, name == "study"))
     scheme = Scheme.from_config(fluid, study)

@@ -486,7 +486,8 @@ class Solver:
                  "rebuilds, max |rho/rho0 - 1| = %.3g", self.scene.name, step, wall,
                  step / wall, n * step / wall, rebuilds, largest_dev)
         return RunResult(snapshots=snapshots, positions=pos[:n].copy(),
-                         velocities=vel[:n].copy(), densities=rho[:n].copy(), time=step * self.dt, steps=step, dt=self.dt,
+                         velocities=vel[:n].copy(), densities=rho[:n].copy(),
+                         time=step * self.dt, steps=step, dt=self.dt,
                          sound_speed=self.sound_speed, dt_limits=self.dt_limits,
                          steady=steady, steady_time=steady_time,
                          steady_remaining=detector.remaining[-1], wall_s=wall,

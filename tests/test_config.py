@@ -55,6 +55,10 @@ def test_semantic_checks(config):
     assert "validation.output_times.0 = 0.015" in msg and "sample_interval" in msg
     msg = _bad(config, lambda c: c["media"].__setitem__("check_resolutions", [96]))
     assert "media.check_resolutions contains 96" in msg and "fem_rasters" in msg
+    msg = _bad(config, lambda c: c["cells"]["sph"]["smoothing_check"].__setitem__(
+        "resolutions", [48]))
+    assert "cells.sph.smoothing_check.resolutions contains 48" in msg
+    assert "cells.sph.resolutions" in msg
 
 
 def test_missing_file():
@@ -76,6 +80,8 @@ def test_channel_overrides_apply_to_the_study_scheme_in_channels_only(config):
     for term in ("artificial_stress", "xsph", "wall_repulsion", "transport_velocity"):
         assert channel[term]["enabled"] is False
     assert cell["transport_velocity"]["enabled"] and cell["artificial_stress"]["enabled"]
+    # particles re-sorted by cell where the flow mixes them, not in the channels
+    assert cell["sort_by_cell"] and not channel["sort_by_cell"]
     # the paper's scheme runs with its own terms everywhere
     assert study_config.scheme(config, "paper", "channel") == study_config.scheme(config, "paper")
     diff = study_config.scheme_differences(config, study, "channel")

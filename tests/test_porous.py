@@ -185,6 +185,26 @@ def test_surface_distance_of_an_image_matches_its_pixel_boundary():
     assert np.array_equal(d < 0, exact < 0)
 
 
+def test_surface_distance_wrapped_by_its_reach_equals_the_tiled_one_within_it():
+    # the transforms on the mask wrapped round by the reach give the 3 x 3 tiles' distances
+    # wherever they are within the reach, and the reach elsewhere; grains that wrap
+    # across the edges, a pore wider than twice the reach
+    from porescale.geometry import ImageCell
+    from sphcore.porous import surface_distance
+
+    n, p = 32, 1e-3 / 32
+    solid = np.zeros((n, n), dtype=bool)
+    solid[:6, :5] = solid[-4:, -3:] = solid[12:20, 3:7] = True
+    cell = ImageCell(solid, p)
+    tiled = surface_distance(cell, 0.25 * p)
+    reach = 3.0 * p
+    wrapped = surface_distance(cell, 0.25 * p, reach=reach)
+    within = np.abs(tiled) < reach
+    assert within.mean() < 0.8                    # the clip is exercised
+    assert np.array_equal(wrapped[within], tiled[within])
+    assert np.array_equal(wrapped[~within], np.sign(tiled[~within]) * reach)
+
+
 def test_distance_no_slip_extrapolates_a_linear_wall_profile_exactly(config):
     # u_x = a d (d: distance from the nearest face of the square) is linear in the wall
     # distance near the middle of a face; the distance-aware no-slip extrapolates it to

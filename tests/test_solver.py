@@ -302,11 +302,12 @@ def test_summation_density_channel_matches_series(config):
 def test_verlet_list_run_equals_cell_list_every_step(config):
     # skin 0 rebuilds the list from the cell list every step (the plain cell-list gather);
     # the default skin reuses it for many steps. Same physics, so the same result to
-    # round-off (only the summation order of the neighbours differs)
+    # round-off (only the summation order of the neighbours differs); particles compared
+    # index by index, so not re-sorted (the sort's own test is below)
     results = {}
     for skin in (0.0, 0.2):
         scene = scenes.poiseuille_channel(16, 1e-3, 0.02, 1e-6)
-        s = _scheme(config, skin_ratio=skin)
+        s = _scheme(config, skin_ratio=skin, sort_by_cell=False)
         results[skin] = Solver(scene, s, Control(stop="time", end_time=0.1,
                                                  sample_interval=0.01)).run()
     every, verlet = results[0.0], results[0.2]
@@ -316,14 +317,22 @@ def test_verlet_list_run_equals_cell_list_every_step(config):
     assert np.abs(every.positions - verlet.positions).max() < 1e-12 * 1e-3
 
 
-def test_sorting_particles_by_cell_changes_only_their_order(config):
+@pytest.mark.parametrize("scene_name", ["channel", "cylinder_cell"])
+def test_sorting_particles_by_cell_changes_only_their_order(config, scene_name):
     # sph.sort_by_cell permutes every per-particle array alike at each list rebuild: the
-    # same particles (matched by position) with the same velocities and densities
+    # same particles (matched by position) with the same velocities and densities, also
+    # with a solid skeleton (which keeps its order) and the cell scheme's every term
+    from porescale.geometry import cylinder_cell
+    from sphcore.porous import porous_cell
+
     results = {}
     for sort in (False, True):
-        scene = scenes.poiseuille_channel(16, 1e-3, 0.02, 1e-6)
+        if scene_name == "channel":
+            scene, end = scenes.poiseuille_channel(16, 1e-3, 0.02, 1e-6), 0.1
+        else:
+            scene, end = porous_cell(cylinder_cell(0.564e-3), 16, 0.2, 1e-6, 1.1), 0.05
         results[sort] = Solver(scene, _scheme(config, sort_by_cell=sort),
-                               Control(stop="time", end_time=0.1, sample_interval=0.01)).run()
+                               Control(stop="time", end_time=end, sample_interval=0.01)).run()
     plain, moved = results[False], results[True]
     assert plain.list_rebuilds > 0
     assert not np.array_equal(plain.positions, moved.positions)   # order did change

@@ -64,7 +64,8 @@ record = {
 record["smoothing_check"] = []
 for path in smk.input.smoothing_check:
     run = io.read_json(path)
-    check = {"resolution": run["resolution"], "smoothing_length_ratio": run["smoothing_length_ratio"],
+    check = {"resolution": run["resolution"],
+             "smoothing_length_ratio": run["smoothing_length_ratio"],
              "k_sph": run["k_darcy"],
              "k_rel_diff": (run["k_darcy"] - fem["fem"]["k_darcy"]) / fem["fem"]["k_darcy"],
              "scatter": run["scatter"], "steady_time": run["steady_time"], "steps": run["steps"],

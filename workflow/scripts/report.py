@@ -225,8 +225,9 @@ if bench:
              b["steps"]] for b in bench]
     sections.append("<h2>Run time against error</h2><p>Wall time without JIT compilation. "
                     "Cells: FEM error against its Richardson value, SPH error against the "
-                    "FEM permeability.</p>" + (figure(figures["runtime_vs_error"], "error against wall time")
-                              if "runtime_vs_error" in figures else "")
+                    "FEM permeability.</p>"
+                    + (figure(figures["runtime_vs_error"], "error against wall time")
+                       if "runtime_vs_error" in figures else "")
                     + table(["case", "method", "settings", "resolution", "error",
                              "error kind", "wall [s]", "steps"], rows))
 
