@@ -241,3 +241,58 @@ def test_distance_no_slip_extrapolates_a_linear_wall_profile_exactly(config):
     # Adami's value is off by the difference between the particle's depth and the mean
     # fluid distance: a large error for the first layers
     assert np.abs(result["adami"][face] - expected).max() > 0.3 * a * dx
+
+
+def _shear_wave_viscosity(config, positions, n, side, amplitude):
+    """Effective viscosity [m^2/s] of the cell scheme from the decay of u_x = U sin(k y)
+    in a doubly periodic box: the fitted decay rate of the mode over 0.01-0.04 s over
+    k^2 (the first 0.005 s let the pressure adjust)."""
+    scheme = study_scheme(config, sort_by_cell=False)
+    k = 2.0 * np.pi / side
+    velocities = np.zeros_like(positions)
+    velocities[:, 0] = amplitude * np.sin(k * positions[:, 1])
+    times = tuple(0.005 * i for i in range(1, 9))
+    scene = scenes.Scene(name="shear wave", positions=positions, velocities=velocities,
+                         spacing=side / n, lx=side, ly=side, periodic_x=True, periodic_y=True,
+                         wall_bottom=False, wall_top=False, velocity_scale=amplitude,
+                         length_scale=side)
+    run = Solver(scene, scheme, Control(stop="time", end_time=times[-1], sample_interval=0.005,
+                                        output_times=times)).run()
+    amplitudes = []
+    for t in times[1:]:
+        y, u = run.snapshots[t]["positions"][:, 1], run.snapshots[t]["velocities"][:, 0]
+        fit = np.linalg.lstsq(np.c_[np.sin(k * y), np.cos(k * y)], u, rcond=None)[0]
+        amplitudes.append(np.hypot(*fit))
+    rate = -np.polyfit(times[1:], np.log(amplitudes), 1)[0]
+    return rate / k**2
+
+
+def test_disordered_particles_do_not_raise_the_effective_viscosity(config):
+    # The cells' flow turns the lattice into a disordered arrangement (cylinder 64 at steady
+    # state: nearest-neighbour distance 0.83 +- 0.09 dx). Relaxed from random 0.3 dx
+    # displacements, a periodic box reaches the same (0.85 +- 0.09 dx at 32 across), and a
+    # shear wave decays there slightly *faster* than on the lattice: nu_eff / nu - 1 =
+    # -0.84% against -0.62% at 32 across (seeds 1-3: -0.84 to -0.95%; at 64: -0.50%
+    # against -0.20%). So disorder would raise the SPH permeability, not lower it: it is
+    # not why the cylinder cell ends 1% below FEM at 128 across (see README).
+    from scipy.spatial import cKDTree
+
+    n, side, nu = 32, 1e-3, config["fluid"]["kinematic_viscosity"]
+    dx = side / n
+    lattice = scenes.lattice(n, n, dx)
+    rng = np.random.default_rng(1)
+    shaken = np.mod(lattice + rng.uniform(-0.3, 0.3, lattice.shape) * dx, side)
+    loose = study_scheme(config, sort_by_cell=False)
+    loose.max_density_deviation, loose.max_mach = 0.5, 5.0    # the shaken start is violent
+    box = scenes.Scene(name="glass", positions=shaken, velocities=np.zeros_like(shaken),
+                       spacing=dx, lx=side, ly=side, periodic_x=True, periodic_y=True,
+                       wall_bottom=False, wall_top=False, velocity_scale=1e-3,
+                       length_scale=side)
+    glass = np.mod(Solver(box, loose, Control(stop="time", end_time=0.15,
+                                              sample_interval=0.005)).run().positions, side)
+    nearest = cKDTree(glass, boxsize=side).query(glass, 2)[0][:, 1] / dx
+    assert nearest.std() > 0.06 and nearest.mean() < 0.9      # disordered, as in the cells
+    on_lattice = _shear_wave_viscosity(config, lattice, n, side, 1e-3) / nu - 1.0
+    disordered = _shear_wave_viscosity(config, glass, n, side, 1e-3) / nu - 1.0
+    assert -0.008 < on_lattice < -0.004           # the kernel's smoothing error, O((k h)^2)
+    assert on_lattice - 0.005 < disordered < on_lattice
