@@ -17,6 +17,15 @@ def test_full_study_dag_dry_run():
         assert rule in out.stdout
 
 
+def test_quick_study_has_no_128_across_run():
+    out = _snakemake("-n", "--cores", "2", "--forceall", "--configfile", "config/quick.yaml")
+    assert out.returncode == 0, out.stderr + out.stdout
+    for run in ("cells/square_n128", "cells/cylinder_n128", "sph_n128"):
+        assert run not in out.stdout, run
+    assert "cells/cylinder_n64_h1.3" in out.stdout
+    assert "sph_cell" in out.stdout and "report" in out.stdout
+
+
 def test_invalid_config_fails_before_any_job(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text("fluid:\n  kinematic_viscosity: -1.0\n")
