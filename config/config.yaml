@@ -9,11 +9,10 @@ fluid:
 sph:
   smoothing_length_ratio: 1.1    # h / dx (paper: 1.1, fixed)
   skin_ratio: 0.2                # Verlet-list skin / h; list rebuilt after skin/2 of motion
-  # re-sort fluid particles by cell at each list rebuild, for memory locality: the flow
-  # round an obstacle mixes the particles, and without it a cell run slows as it goes
-  # (cylinder 128: 301 steps/s at the start, 179 at the end); with it the cylinder cell
-  # runs 1.2x faster at 64 and 1.25x at 128 over its first 0.12 s. Off in the channels
-  # (channel_overrides), whose particles keep their rows: no gain measured there
+  # put the fluid particles back in lattice order (x-major over cells of side dx) at each
+  # list rebuild, for memory locality: the flow round an obstacle mixes the particles, and
+  # without it a cell run slows as it goes (cylinder 128: 301 steps/s at the start, 179
+  # at the end). Off in the channels (channel_overrides), whose particles keep their rows
   sort_by_cell: true
   viscosity_softening: 0.01      # eta^2 / h^2 in the Morris viscous term (paper: 0.01)
   density: continuity            # continuity (paper) | summation (rho = sum m W)

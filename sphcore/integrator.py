@@ -115,22 +115,34 @@ def guard_check(pos, vel, rho, n, rest_density, max_density_deviation, max_speed
 
 
 @njit(cache=True)
-def sort_by_cell(state, n, grid):
+def sort_by_lattice_cell(state, n, lx, ly, spacing):
     """Permute the first n (fluid) particles of every per-particle array of ``state`` into
-    the order of the cell list just built, so that neighbours in space are neighbours in
-    memory; shear flow scrambles the initial lattice order within a few hundred steps.
-    Solid particles (index n on) never move and keep their order. Particle identity is not
-    kept: every per-particle array is permuted alike, so outputs stay consistent. The cell
-    list is relabelled to the new indices, so it stays valid without binning again."""
-    cell_particles = grid[4]
+    x-major order of the lattice cells of side ``spacing`` [m] (dx) they sit in: the order
+    the initial lattice has (each lattice point alone in its cell, cells shifted by dx / 4 so
+    that points on or half-way between grid lines bin robustly). Shear flow scrambles the
+    initial order within a few hundred steps, and the pair loops then read their partners
+    from all over memory; this puts them back to the lattice's neighbours-in-memory order.
+    (Sorting by the coarser cells of the neighbour search, 3.5 dx wide, was slower than the
+    lattice order it replaced: random medium at 128 across 262 against 340 steps/s.)
+    A counting sort, stable, O(n + cells). Solid particles (index n on) never move and
+    keep their order. Particle identity is not kept: every per-particle array is permuted
+    alike, so outputs stay consistent; the lists must be rebuilt after it."""
+    pos = state[0]
+    nx = max(1, int(round(lx / spacing)))
+    ny = max(1, int(round(ly / spacing)))
+    start = np.zeros(nx * ny + 1, np.int64)
+    key = np.empty(n, np.int64)
+    for i in range(n):
+        cx = int(math.floor(pos[i, 0] / spacing + 0.25)) % nx
+        cy = int(math.floor(pos[i, 1] / spacing + 0.25)) % ny
+        key[i] = cx * ny + cy
+        start[key[i] + 1] += 1
+    for c in range(nx * ny):
+        start[c + 1] += start[c]
     perm = np.empty(n, np.int64)
-    k = 0
-    for m in range(cell_particles.shape[0]):
-        j = cell_particles[m]
-        if j < n:
-            perm[k] = j
-            cell_particles[m] = k
-            k += 1
+    for i in range(n):
+        perm[start[key[i]]] = i
+        start[key[i]] += 1
     for a in (state[0], state[1], state[3], state[5], state[6], state[8], state[11]):
         a[:n] = a[perm]
     for a in (state[2], state[4], state[7], state[9]):
@@ -139,15 +151,13 @@ def sort_by_cell(state, n, grid):
 
 
 @njit(cache=True)
-def rebuild_neighbours(pos, pos_at_build, n_fluid, n, geometry, grid, binned=False):
+def rebuild_neighbours(pos, pos_at_build, n_fluid, n, geometry, grid):
     """Rebuild the Verlet lists of all n particles (the first n_fluid fluid, the rest solid)
-    from a fresh cell list (or from the one in ``grid`` if ``binned``); return the largest
-    list length."""
+    from a fresh cell list; return the largest list length."""
     (lx, ly, periodic_x, periodic_y, wall_bottom, wall_top, u_wall_bottom, u_wall_top) = geometry
     (r_list, ncx, ncy, cell_start, cell_particles, cell_of, nbr, nbr_count, side, side_image,
      side_count, scratch) = grid
-    if not binned:
-        bin_particles(pos, lx, ly, ncx, ncy, cell_start, cell_particles, cell_of)
+    bin_particles(pos, lx, ly, ncx, ncy, cell_start, cell_particles, cell_of)
     largest = build_verlet_list(pos, n_fluid, n, lx, ly, periodic_x, periodic_y, wall_bottom,
                                 wall_top, r_list, ncx, ncy, cell_start, cell_particles,
                                 nbr, nbr_count, side, side_image, side_count)
@@ -187,7 +197,7 @@ def compute_rates(state, n, n_total, physics, geometry, grid):
 
 @njit(cache=True)
 def advance(n_steps, dt, state, n, n_total, physics, geometry, grid, skin, guard,
-            solid_raster, raster_spacing, sort_particles):
+            solid_raster, raster_spacing, sort_spacing):
     """Advance the n fluid particles ``n_steps`` steps of size dt [s]; particles
     n..n_total-1 are fixed solid particles whose boundary values are renewed every step.
 
@@ -195,7 +205,8 @@ def advance(n_steps, dt, state, n, n_total, physics, geometry, grid, skin, guard
     time average over the chunk of the mean u_x [m/s]). The time average filters the
     acoustic oscillations of the weakly compressible fluid out of the steady-state test.
     Guard checks run every ``check_every`` steps and after the last step, so a divergence is
-    caught within check_every steps of its first sign.
+    caught within check_every steps of its first sign. sort_spacing > 0 [m]: the fluid
+    particles are put back in lattice order (:func:`sort_by_lattice_cell`) at each rebuild.
     """
     (pos, vel, rho, acc, drho, xsph, vel_pred, rho_pred, acc_old, drho_old, prs,
      pos_at_build) = state
@@ -215,12 +226,9 @@ def advance(n_steps, dt, state, n, n_total, physics, geometry, grid, skin, guard
                        periodic_x, periodic_y, use_summation)
         if max_displacement(pos, pos_at_build, n, lx, ly, periodic_x, periodic_y) > 0.5 * skin:
             rebuilds += 1
-            if sort_particles:
-                (r_list, ncx, ncy, cell_start, cell_particles, cell_of) = grid[:6]
-                bin_particles(pos, lx, ly, ncx, ncy, cell_start, cell_particles, cell_of)
-                sort_by_cell(state, n, grid)
-            if rebuild_neighbours(pos, pos_at_build, n, n_total, geometry, grid,
-                                  sort_particles) > max_nbr:
+            if sort_spacing > 0.0:
+                sort_by_lattice_cell(state, n, lx, ly, sort_spacing)
+            if rebuild_neighbours(pos, pos_at_build, n, n_total, geometry, grid) > max_nbr:
                 return STATUS_NEIGHBOUR_OVERFLOW, step + 1, largest_dev, rebuilds, -1, 0.0
         if use_summation:
             # density from the new positions replaces the predicted one (and its pressure)

@@ -70,7 +70,7 @@ class Scheme:
     viscosity: float
     smoothing_length_ratio: float = 1.1
     skin_ratio: float = 0.2
-    sort_by_cell: bool = False          # re-sort fluid particles by cell at list rebuilds
+    sort_by_cell: bool = False          # fluid particles back in lattice order at rebuilds
     viscosity_softening: float = 0.01
     gamma: float = 7.0
     sound_speed: float | None = None
@@ -446,7 +446,8 @@ class Solver:
             status, done, dev, nreb, culprit, mean_u = integrator.advance(
                 chunk, self.dt, state, n, self.n_total, self.physics, self.geometry,
                 self.grid, self.skin, self.guard, self.solid_raster,
-                float(self.scene.raster_spacing), self.scheme.sort_by_cell)
+                float(self.scene.raster_spacing),
+                float(self.scene.spacing) if self.scheme.sort_by_cell else 0.0)
             step += done
             rebuilds += nreb
             largest_dev = max(largest_dev, dev)

@@ -347,6 +347,35 @@ def test_sorting_particles_by_cell_changes_only_their_order(config, scene_name):
     assert np.abs(ra - rb).max() < 1e-10 * ra.max()
 
 
+@pytest.mark.parametrize("offset", [0.5, 0.0])
+def test_lattice_cell_sort_restores_the_lattice_order(offset):
+    # shuffled lattice points (cell centres, offset 1/2, or pixel centres on the grid lines,
+    # offset 0, as image media place them) come back in the lattice's own x-major order,
+    # and every per-particle array moves with its particle
+    from sphcore.integrator import sort_by_lattice_cell
+
+    n, dx = 12, 1e-3 / 12
+    points = scenes.lattice(n, n, dx, offset)
+    order = np.random.default_rng(0).permutation(n * n)
+    index = np.arange(n * n, dtype=float)
+
+    def vectors(scale):
+        return np.ascontiguousarray(points[order] * scale)
+
+    # (pos, vel, rho, acc, drho, xsph, vel_pred, rho_pred, acc_old, drho_old, prs,
+    # pos_at_build), each filled with a function of its particle's lattice index
+    state = (vectors(1.0), vectors(2.0), index[order].copy(), vectors(3.0),
+             -index[order], vectors(4.0), vectors(5.0), 2.0 * index[order], vectors(6.0),
+             3.0 * index[order], np.repeat(index[order, None], 5, axis=1), vectors(7.0))
+    sort_by_lattice_cell(state, n * n, 1e-3, 1e-3, dx)
+    assert np.array_equal(state[0], points)
+    for k, scale in ((1, 2.0), (3, 3.0), (5, 4.0), (6, 5.0), (8, 6.0), (11, 7.0)):
+        assert np.array_equal(state[k], points * scale), k
+    for k, scale in ((2, 1.0), (4, -1.0), (7, 2.0), (9, 3.0)):
+        assert np.array_equal(state[k], index * scale), k
+    assert np.array_equal(state[10], np.repeat(index[:, None], 5, axis=1))
+
+
 def test_stability_run_classifies_stable_and_unstable(config):
     from sphcore.stability import run_case
 
