@@ -122,8 +122,8 @@ def sort_by_lattice_cell(state, n, lx, ly, spacing):
     that points on or half-way between grid lines bin robustly). Shear flow scrambles the
     initial order within a few hundred steps, and the pair loops then read their partners
     from all over memory; this puts them back to the lattice's neighbours-in-memory order.
-    (Sorting by the coarser cells of the neighbour search, 3.5 dx wide, was slower than the
-    lattice order it replaced: random medium at 128 across 262 against 340 steps/s.)
+    (Sorting by the coarser cells of the neighbour search, 3.5 dx wide, gained nothing: the
+    cylinder cell at 128 across ran to t = 0.25 s at 203 steps/s, 207 unsorted.)
     A counting sort, stable, O(n + cells). Solid particles (index n on) never move and
     keep their order. Particle identity is not kept: every per-particle array is permuted
     alike, so outputs stay consistent; the lists must be rebuilt after it."""

@@ -79,8 +79,8 @@ def surface_distance(geometry, spacing, refine=8, reach=None):
     distance transforms of the solid mask sampled `refine` times finer, accurate to about
     spacing / refine. The transforms run on the mask wrapped round by ``reach`` (exact
     within it: the nearest sample of the other phase is no farther), or, without a reach, on
-    3 x 3 tiles of it: 7x fewer samples at 64 across, which made the Berea scene at 128
-    across take 73 s to build.
+    3 x 3 tiles of it: 6x fewer samples at 64 across and 7x at 128, where the tiles took
+    81.5 s to transform for the Berea scene.
     """
     nx = int(round(geometry.lx / spacing))
     ny = int(round(geometry.ly / spacing))
