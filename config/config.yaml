@@ -32,6 +32,10 @@ sph:
   transport_velocity:            # Adami et al. (2013) particle transport (paper: none)
     enabled: false
     background_pressure: 1.0     # p_b in units of rho0 c_s^2, acts on positions only
+    # Adami et al. (2013)'s momentum term for the particles' drift off the material velocity
+    # (physics.fluid_rates). Off: it moves the cylinder cell's k by +0.2% at 32 across and
+    # +0.01% at 64 (stability sweep `drift_correction`), at the cost of a pair term
+    drift_correction: false
   wall_repulsion:
     enabled: true
     strength: 1.0                # D in units of the scene's velocity scale squared
@@ -94,6 +98,13 @@ schemes:
     # both run to steady state and their permeability is within 1.3% of the FEM. In the
     # channels it changes nothing (Poiseuille 40 x 40: 0.1160% -> 0.1155%)
     transport_velocity: {enabled: true}
+    # the transport velocity does the artificial stress's job (no clumping, no tensile
+    # instability: the cells and media run stable without it, dt to 3x, Mach to 0.08), and
+    # the artificial stress adds a drag that does not vanish with resolution: k against
+    # FEM without / with it, cylinder cell +1.24 / +0.09% (32), +0.45 / -0.41% (64),
+    # -0.20 / -1.08% (128); random medium +7.3 / +5.4% (64), +1.6 / -0.2% (128); Berea
+    # +6.4 / +4.6% (64), +1.6 / +0.2% (128). With it the ladders converge to ~1-2% below FEM
+    artificial_stress: {enabled: false}
     # the no-slip extrapolated to the true surface: the cylinder cell's permeability against
     # FEM went -1.73% -> +0.44% (32 across) and -0.91% -> -0.26% (64); the square's, whose
     # faces lie on the lattice, +3.97% -> +4.27% and +1.30% -> +1.50%
@@ -249,7 +260,8 @@ stability:
       reynolds: [1, 3, 10, 30]
       h_over_dx: [1.0, 1.1, 1.3, 1.6]
       disorder: [0.05, 0.1, 0.2]
-      artificial_stress: [0]
+      artificial_stress: [1]       # switched back on alone (the study scheme runs without)
+      drift_correction: [1]
       xsph: [0]
       wall_repulsion: [0]
       transport_velocity: [0]

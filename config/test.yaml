@@ -45,7 +45,7 @@ stability:
       reynolds: [1]
       h_over_dx: [1.1]
       disorder: [0.05]
-      artificial_stress: [0]
+      artificial_stress: [1]
       xsph: [0]
       wall_repulsion: [0]
       transport_velocity: [0]

@@ -51,6 +51,7 @@ $defs:
         properties:
           enabled: {$ref: "#/$defs/switch"}
           background_pressure: {type: number, exclusiveMinimum: 0, maximum: 100}
+          drift_correction: {$ref: "#/$defs/switch"}
       wall_repulsion:
         type: object
         additionalProperties: false
@@ -106,7 +107,7 @@ properties:
                                          background_pressure]}
           artificial_stress: {required: [enabled, eps1, eps2, exponent]}
           xsph: {required: [enabled, eps]}
-          transport_velocity: {required: [enabled, background_pressure]}
+          transport_velocity: {required: [enabled, background_pressure, drift_correction]}
           wall_repulsion: {required: [enabled, strength, cutoff_ratio, p1, p2]}
           no_slip: {required: [mode, max_ratio, min_distance]}
           time_step: {required: [mode, fixed, max_factor, allow_unstable, cfl, viscous, force]}
@@ -366,6 +367,7 @@ properties:
               xsph: {type: array, items: {enum: [0, 1]}}
               wall_repulsion: {type: array, items: {enum: [0, 1]}}
               transport_velocity: {type: array, items: {enum: [0, 1]}}
+              drift_correction: {type: array, items: {enum: [0, 1]}}
               long_run: {type: array, items: {type: number, minimum: 1}}
   media:
     type: object

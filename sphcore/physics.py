@@ -17,6 +17,9 @@ Equations (paper section 1, Morris et al. 1997):
                drives particles from crowded to sparse places and so keeps the
                distribution uniform where the flow would shear it into clumps and voids
                (behind obstacles, at corners), without entering the momentum balance.
+  drift correction (optional, off in the study): Adami et al. (2013)'s momentum term for
+               the particles' drift dv off v (transport velocity and XSPH),
+               + sum_j m (A_i + A_j) / (rho_i rho_j) . grad_i W_ij,  A = rho v (x) dv
 with mu = rho nu, eta^2 = (viscosity softening) h^2, f_ij = W(r_ij) / W(dp) and the
 artificial stress R_ij of Monaghan (2000) / Gray et al. (2001):
   R_i = eps1 |P_i| / rho_i^2 if P_i < 0 else 0, R_ij = R_i + R_j,
@@ -129,7 +132,7 @@ def scatter_buffer(n_fluid):
 def fluid_rates(
     pos, vel, rho, prs, n_targets, mass, h, nu, eta2, body_x, body_y,
     lx, ly, periodic_x, periodic_y, wall_bottom, wall_top,
-    continuity, stress, xsph_eps, repulsion, transport_coef, mirror_walls,
+    continuity, stress, xsph_eps, repulsion, transport_coef, drift_correction, mirror_walls,
     nbr, nbr_count, side, side_image, side_count, scratch,
     acc, drho, xsph,
 ):
@@ -161,6 +164,12 @@ def fluid_rates(
                       walls and skeleton particles
       transport_coef  p_b dt / 2 [Pa s] of the transport velocity, whose drift is added to
                       xsph
+      drift_correction  True: the momentum equation gets Adami et al. (2013)'s term
+                      (1/rho) div(rho v (x) dv) for the particles' drift dv off the
+                      material velocity (transport velocity and XSPH: the ``xsph`` the
+                      particles moved with this step, read before it is overwritten), as
+                      sum_j m (A_i + A_j) / (rho_i rho_j) . grad_i W, A = rho v (x) dv;
+                      solid particles do not drift (A_j = 0)
       mirror_walls    (U_bottom, U_top) [m/s]: the side lists hold mirror images with
                       ghost velocities (2 U_wall - u, -v); None in a scene without walls,
                       whose pair loop never reads an image code
@@ -180,6 +189,9 @@ def fluid_rates(
         positive_i = prs[i, 0] > 0.0
         inv_rhoi = prs[i, 3]
         inv_rhoi2 = prs[i, 4]
+        if drift_correction is not None:
+            dvx_i = xsph[i, 0]
+            dvy_i = xsph[i, 1]
         ax = 0.0
         ay = 0.0
         rate = 0.0
@@ -194,6 +206,12 @@ def fluid_rates(
             fx, fy, w, gx, gy, _, _ = _pair_force(
                 dx, dy, uij, vij, inv_h, norm, mass, nu, eta2, pi_rho2, ri, positive_i,
                 inv_rhoi, prs[j, 0], prs[j, 1], prs[j, 2], prs[j, 3], stress)
+            if drift_correction is not None:
+                # m (A_i + A_j) . grad W / (rho_i rho_j), A . g = rho v (dv . g)
+                ci = mass * prs[j, 3] * (dvx_i * gx + dvy_i * gy)
+                cj = mass * inv_rhoi * (xsph[j, 0] * gx + xsph[j, 1] * gy)
+                fx += ci * ui + cj * vel[j, 0]
+                fy += ci * vi + cj * vel[j, 1]
             ax += fx
             ay += fy
             scratch[thread, j, 0] -= fx
@@ -233,9 +251,18 @@ def fluid_rates(
             fx, fy, w, gx, gy, r, inv_r = _pair_force(
                 dx, dy, uij, vij, inv_h, norm, mass, nu, eta2, pi_rho2, ri, positive_i,
                 inv_rhoi, prs[j, 0], prs[j, 1], prs[j, 2], prs[j, 3], stress)
+            fluid_j = j < n_targets          # a mirror image of a fluid particle
+            if drift_correction is not None:
+                ci = mass * prs[j, 3] * (dvx_i * gx + dvy_i * gy)
+                fx += ci * ui
+                fy += ci * vi
+                if fluid_j:
+                    # the image drifts as its particle, mirrored across the wall
+                    cj = mass * inv_rhoi * (xsph[j, 0] * gx - xsph[j, 1] * gy)
+                    fx += cj * uj
+                    fy += cj * vj
             ax += fx
             ay += fy
-            fluid_j = j < n_targets          # a mirror image of a fluid particle
             if continuity is not None:
                 # skeleton particles do not move: their mirrored velocity is for the
                 # viscous (no-slip) term only, the divergence sees the true velocity 0

@@ -85,6 +85,7 @@ class Scheme:
     xsph_eps: float = 0.3
     transport_velocity: bool = False
     transport_pressure: float = 1.0     # p_b in units of rho0 c_s^2
+    drift_correction: bool = False      # momentum follows the transport drift (physics)
     wall_repulsion: bool = True
     repulsion_strength: float = 1.0
     repulsion_cutoff_ratio: float = 0.5
@@ -123,6 +124,7 @@ class Scheme:
             xsph=sph["xsph"]["enabled"], xsph_eps=sph["xsph"]["eps"],
             transport_velocity=sph["transport_velocity"]["enabled"],
             transport_pressure=sph["transport_velocity"]["background_pressure"],
+            drift_correction=sph["transport_velocity"]["drift_correction"],
             wall_repulsion=rep["enabled"], repulsion_strength=rep["strength"],
             repulsion_cutoff_ratio=rep["cutoff_ratio"], repulsion_p1=rep["p1"],
             repulsion_p2=rep["p2"],
@@ -341,6 +343,7 @@ class Solver:
             np.vstack([scene.velocities, np.zeros_like(scene.solid_positions)]), rho0)
         self.solid_raster = np.ascontiguousarray(scene.solid_raster, dtype=np.bool_)
         mass = scheme.rest_density * dx * dx
+        self.corrected_drift = scheme.transport_velocity and scheme.drift_correction
         p0 = reference_pressure(self.sound_speed, scheme.rest_density, scheme.gamma)
         v_scale = max(scene.velocity_scale, 1e-30)
         # switched-off terms are None: Numba compiles the pair loop without them
@@ -361,6 +364,7 @@ class Solver:
              float(scheme.repulsion_p2)) if scheme.wall_repulsion else None,
             float(0.5 * self.dt * scheme.transport_pressure * scheme.rest_density
                   * self.sound_speed**2) if scheme.transport_velocity else None,
+            True if self.corrected_drift else None,
             (float(scene.u_wall_bottom), float(scene.u_wall_top))
             if (scene.wall_bottom or scene.wall_top) else None,
             self._no_slip_surface(scene, scheme, dx),

@@ -12,7 +12,7 @@ Parameters (each relative to the default scene):
   reynolds          body force b = 8 Re nu^2 / L^3 (Re = u_peak L / nu)
   h_over_dx         smoothing length ratio
   disorder          initial random displacement, uniform in a disc of radius value x dx
-  artificial_stress / xsph / wall_repulsion / transport_velocity
+  artificial_stress / xsph / wall_repulsion / transport_velocity / drift_correction
                     0 = switched off, 1 = switched on (against the scheme given)
   long_run          default settings run for value x end_time
 
@@ -29,7 +29,8 @@ from .simulation import (Control, NotSteady, Scheme, SimulationDiverged, Solver,
                          choose_sound_speed, choose_time_step)
 
 
-SWITCHES = ("artificial_stress", "xsph", "wall_repulsion", "transport_velocity")
+SWITCHES = ("artificial_stress", "xsph", "wall_repulsion", "transport_velocity",
+            "drift_correction")
 
 
 def stability_numbers(smoothing_length, dt, sound_speed, velocity_scale, length_scale,

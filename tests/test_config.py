@@ -79,7 +79,9 @@ def test_channel_overrides_apply_to_the_study_scheme_in_channels_only(config):
     cell = study_config.scheme(config, study)
     for term in ("artificial_stress", "xsph", "wall_repulsion", "transport_velocity"):
         assert channel[term]["enabled"] is False
-    assert cell["transport_velocity"]["enabled"] and cell["artificial_stress"]["enabled"]
+    # the cells: the transport velocity, and no artificial stress (its drag does not vanish
+    # with resolution)
+    assert cell["transport_velocity"]["enabled"] and not cell["artificial_stress"]["enabled"]
     # particles re-sorted by cell where the flow mixes them, not in the channels
     assert cell["sort_by_cell"] and not channel["sort_by_cell"]
     # the paper's scheme runs with its own terms everywhere

@@ -51,10 +51,11 @@ def test_continuity_sees_solid_particles_at_rest(config):
 
     st[1][n:] = np.random.default_rng(1).normal(size=(solver.n_total - n, 2))
     (mass, h, nu, eta2, bx, by, _, _, _, _, _, continuity, stress, xsph_eps, repulsion,
-     transport_coef, mirror_walls, _) = solver.physics
+     transport_coef, drift_correction, mirror_walls, _) = solver.physics
     fluid_rates(st[0], st[1], st[2], st[10], n, mass, h, nu, eta2, bx, by,
                 *solver.geometry[:6], continuity, stress, xsph_eps, repulsion,
-                transport_coef, mirror_walls, *solver.grid[6:], st[3], st[4], st[5])
+                transport_coef, drift_correction, mirror_walls, *solver.grid[6:],
+                st[3], st[4], st[5])
     assert np.abs(st[4][:n]).max() == 0.0
 
 
@@ -73,13 +74,14 @@ def _fem(config, geometry):
 
 
 # the fast check of the 32/64/128 study (results/cells/*.json), at 24 across. Measured with
-# the study scheme (distance-aware no-slip): square k +7.1%, profile L2 8.4% (x = L/2) and
-# 5.8% (x = L), scatter 5.1e-3; cylinder k +0.75%, 8.2% and 1.3%, scatter 2.2e-3. (With
-# Adami's no-slip: square +6.0%, 8.1%, 5.3%; cylinder -7.3%, 9.1%, 7.5%: the staircase.)
-# The bounds leave about 1.2x room, and 2% in k for the ~1% run-to-run spread (the steady
-# stop moves with the particle noise)
-BOUNDS = {"square": ((0.0, 0.085), {"mid": 0.10, "outlet": 0.07}),
-          "cylinder": ((-0.02, 0.03), {"mid": 0.10, "outlet": 0.03})}
+# the study scheme (distance-aware no-slip, no artificial stress): square k +8.0%, profile
+# L2 9.2% (x = L/2) and 7.3% (x = L), scatter 2.3e-3; cylinder k +1.4%, 9.4% and 0.7%,
+# scatter 3.6e-3. With the artificial stress (the scheme before): square +7.1%, 8.4%, 5.8%;
+# cylinder +0.75%, 8.2%, 1.3%: its drag, which does not vanish with resolution, offset part
+# of the coarse lattice's positive error. The bounds leave about 1.2x room, and 2% in k for
+# the ~1% run-to-run spread (the steady stop moves with the particle noise)
+BOUNDS = {"square": ((0.0, 0.097), {"mid": 0.11, "outlet": 0.088}),
+          "cylinder": ((-0.02, 0.03), {"mid": 0.113, "outlet": 0.03})}
 SCATTER_BOUND = 7.5e-3
 
 
@@ -296,3 +298,49 @@ def test_disordered_particles_do_not_raise_the_effective_viscosity(config):
     disordered = _shear_wave_viscosity(config, glass, n, side, 1e-3) / nu - 1.0
     assert -0.008 < on_lattice < -0.004           # the kernel's smoothing error, O((k h)^2)
     assert on_lattice - 0.005 < disordered < on_lattice
+
+
+def test_drift_correction_is_adamis_momentum_term_and_conserves_momentum(config):
+    # Adami et al. (2013)'s term for the particles' drift dv off the material velocity,
+    # m (A_i + A_j) / (rho_i rho_j) . grad_i W with A = rho v (x) dv, against a direct
+    # pairwise sum over a shaken periodic box with random velocities and drifts
+    from sphcore.kernel import norm_2d, w_dw_quintic
+
+    n, side = 12, 1e-3
+    box = scenes.periodic_box(n, side)
+    dx = box.spacing
+    rng = np.random.default_rng(3)
+    box.positions[:] = np.mod(box.positions + rng.uniform(-0.2, 0.2, box.positions.shape)
+                              * dx, side)
+    box.velocities[:] = rng.normal(0.0, 1e-3, box.positions.shape)
+    drift = rng.normal(0.0, 1e-4, box.positions.shape)
+    acc = {}
+    for on in (False, True):
+        scheme = _scheme(config, drift_correction=on, xsph=False, sort_by_cell=False,
+                         sound_speed=0.05)
+        solver = Solver(box, scheme, Control(stop="steps", steps=1, sample_interval=1e-3))
+        assert solver.physics[16] is (True if on else None)
+        solver.state[5][:n * n] = drift      # the drift the particles moved with
+        st = solver.state
+        integrator.rebuild_neighbours(st[0], st[11], n * n, solver.n_total, solver.geometry,
+                                      solver.grid)
+        integrator.compute_rates(st, n * n, solver.n_total, solver.physics,
+                                 solver.geometry, solver.grid)
+        acc[on] = st[3][:n * n].copy()
+    rho = solver.state[2][:n * n].copy()      # summation density of the shaken box
+    mass, h = solver.physics[0], solver.physics[1]
+    expected = np.zeros_like(drift)
+    x, v = box.positions, box.velocities
+    for i in range(n * n):
+        d = x[i] - x
+        d -= side * np.round(d / side)
+        r = np.hypot(d[:, 0], d[:, 1])
+        for j in np.nonzero((r > 0) & (r < 3.0 * h))[0]:
+            _, dwdr = w_dw_quintic(r[j], 1.0 / h, norm_2d(h))
+            g = dwdr * d[j] / r[j]
+            expected[i] += mass / (rho[i] * rho[j]) * (
+                rho[i] * v[i] * (drift[i] @ g) + rho[j] * v[j] * (drift[j] @ g))
+    added = acc[True] - acc[False]
+    assert np.abs(added - expected).max() < 1e-9 * np.abs(expected).max()
+    # pairwise antisymmetric: no net momentum from it
+    assert abs(added.sum(axis=0)).max() < 1e-12 * np.abs(added).sum()

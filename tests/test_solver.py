@@ -99,7 +99,7 @@ def test_pair_loop_equals_a_direct_sum_over_all_pairs(config):
     n = scene.n_fluid
     solver.state[2][:] = 1000.0 * (1.0 + rng.uniform(-0.01, 0.01, n))
     acc, drho, drift = (a.copy() for a in rates(solver))
-    (mass, h, nu, eta2, bx, by, _, _, _, _, _, _, stress, xsph_eps, _, tcoef, _,
+    (mass, h, nu, eta2, bx, by, _, _, _, _, _, _, stress, xsph_eps, _, tcoef, _, _,
      _) = solver.physics
     pos, vel, rho, prs = (solver.state[k] for k in (0, 1, 2, 10))
     d = pos[:, None, :] - pos[None, :, :]
