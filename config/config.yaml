@@ -102,7 +102,7 @@ schemes:
     # instability: the cells and media run stable without it, dt to 3x, Mach to 0.08), and
     # the artificial stress adds a drag that does not vanish with resolution: k against
     # FEM without / with it, cylinder cell +1.24 / +0.09% (32), +0.45 / -0.41% (64),
-    # -0.20 / -1.08% (128); random medium +7.3 / +5.4% (64), +1.6 / -0.2% (128); Berea
+    # -0.20 / -1.08% (128); random medium +7.3 / +5.7% (64), +1.6 / -0.2% (128); Berea
     # +6.4 / +4.6% (64), +1.6 / +0.2% (128). With it the ladders converge to ~1-2% below FEM
     artificial_stress: {enabled: false}
     # the no-slip extrapolated to the true surface: the cylinder cell's permeability against
@@ -170,9 +170,9 @@ cells:
     run_control: {steady_tolerance: 3.0e-3, max_time: 2.0}
     average_time: 0.2            # [s] of averaging after steady state
     profile_snapshots: 5         # fields averaged for the profiles, spread over that time
-    # the same runs at a larger smoothing length (h / dx), to tell the SPH operators' own
-    # error at fixed h / dx (which does not vanish as dx -> 0) from the no-slip's: at
-    # h = 1.1 dx the cylinder's difference does not fall with resolution
+    # the same runs at a larger smoothing length (h / dx): whether the ladder's limit
+    # depends on h / dx (at fixed h / dx the SPH operators keep an error as dx -> 0).
+    # Measured: cylinder +2.37 / +0.74 / -0.007% at 1.3 dx against +1.18 / +0.44 / -0.19%
     smoothing_check:
       cells: [cylinder]
       smoothing_length_ratio: 1.3

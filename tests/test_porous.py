@@ -151,7 +151,9 @@ def test_warm_start_reaches_the_cold_steady_state(config):
 @pytest.mark.slow
 def test_random_medium_at_64_close_to_fem(config):
     # measured: SPH k +6.0% against FEM on the exact discs (throats of 5 spacings) with
-    # Adami's no-slip, +5.7% with the distance-aware one (the workflow's medium, b = 0.2)
+    # Adami's no-slip, +5.7% with the distance-aware one (the workflow's medium, b = 0.2),
+    # +7.3% without the artificial stress (the study scheme now; its drag had hidden part of
+    # the lattice's error: at 128 across +1.6% without it, -0.2% with). Bound: ~1.2x room
     from femref.cells import solve_level
     from porescale import media
 
@@ -162,7 +164,7 @@ def test_random_medium_at_64_close_to_fem(config):
     scene = porous_cell(cell, 64, 0.2, scheme.viscosity, scheme.smoothing_length_ratio)
     control = Control(stop="steady", steady_tolerance=1e-2, max_time=2.0, sample_interval=0.01)
     record, _, _, _ = porous_flow(scene, cell, scheme, control, 0.3, 3, 1)
-    assert abs(record["k_darcy"] / fem["k_darcy"] - 1.0) < 0.08
+    assert abs(record["k_darcy"] / fem["k_darcy"] - 1.0) < 0.09
 
 
 def test_surface_distance_of_an_image_matches_its_pixel_boundary():
@@ -276,7 +278,8 @@ def test_disordered_particles_do_not_raise_the_effective_viscosity(config):
     # shear wave decays there slightly *faster* than on the lattice: nu_eff / nu - 1 =
     # -0.84% against -0.62% at 32 across (seeds 1-3: -0.84 to -0.95%; at 64: -0.50%
     # against -0.20%). So disorder would raise the SPH permeability, not lower it: it is
-    # not why the cylinder cell ends 1% below FEM at 128 across (see README).
+    # not why the cylinder cell ended 1% below FEM at 128 across with the artificial stress
+    # (that was the artificial stress's own drag, see README).
     from scipy.spatial import cKDTree
 
     n, side, nu = 32, 1e-3, config["fluid"]["kinematic_viscosity"]
