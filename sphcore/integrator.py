@@ -11,7 +11,7 @@ from the corrected one by O(dt^2), which keeps the trapezoidal update second ord
 costing a single pair pass per step (Groot & Warren 1997's modified Verlet with lambda = 1).
 A steady state is a fixed point (a = 0, drho = 0), so it does not depend on dt, except
 through the transport velocity, whose drift coefficient is (dt / 2) p_b (physics.py): in
-the cylinder cell at 32 across k moves by ~0.8% per doubling of dt (stability study).
+the cylinder cell at 32 across k moves by 0.5-0.8% per doubling of dt (stability study).
 
 ``advance`` runs a chunk of steps entirely in Numba and returns a status code; the Python
 driver (``sphcore.simulation``) turns a non-zero code into an exception.
@@ -195,7 +195,8 @@ def compute_rates(state, n, n_total, physics, geometry, grid):
     fluid_rates(pos, vel, rho, prs, n, mass, h, nu, eta2, body_x, body_y,
                 lx, ly, periodic_x, periodic_y, wall_bottom, wall_top,
                 continuity, stress, xsph_eps, repulsion, transport_coef, drift_correction,
-                mirror_walls, nbr, nbr_count, side, side_image, side_count, scratch, acc, drho, xsph)
+                mirror_walls, nbr, nbr_count, side, side_image, side_count, scratch, acc, drho,
+                xsph)
 
 
 @njit(cache=True)
@@ -247,7 +248,8 @@ def advance(n_steps, dt, state, n, n_total, physics, geometry, grid, skin, guard
         fluid_rates(pos, vel_pred, rho_pred, prs, n, mass, h, nu, eta2, body_x, body_y,
                     lx, ly, periodic_x, periodic_y, wall_bottom, wall_top,
                     continuity, stress, xsph_eps, repulsion, transport_coef, drift_correction,
-                    mirror_walls, nbr, nbr_count, side, side_image, side_count, scratch, acc, drho, xsph)
+                    mirror_walls, nbr, nbr_count, side, side_image, side_count, scratch, acc,
+                    drho, xsph)
         sum_mean_u += _correct(vel, rho, rho_pred, acc, drho, acc_old, drho_old, n, dt,
                                use_summation) / n
         if (step + 1) % check_every == 0 or step == n_steps - 1:
