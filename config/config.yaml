@@ -43,8 +43,11 @@ sph:
     p1: 12
     p2: 4
   # no-slip at solid skeletons: adami (Adami et al. 2012: a solid particle takes minus the
-  # Shepard average of its fluid neighbours' velocity, the surface half-way) or distance
+  # Shepard average of its fluid neighbours' velocity, the surface half-way), distance
   # (that average extrapolated through zero at the true surface to the particle's depth)
+  # or quadratic (the neighbours' velocities fitted by a n + c n^2 in their distance n
+  # from the surface, extrapolated to the particle's depth; linear where the neighbours'
+  # distances spread over less than min_distance, as for the deepest layers)
   no_slip:
     mode: adami
     # cap of the extrapolation ratio d_solid / d_fluid: on a flat face the three solid
@@ -108,7 +111,12 @@ schemes:
     # the no-slip extrapolated to the true surface: the cylinder cell's permeability against
     # FEM went -1.73% -> +0.44% (32 across) and -0.91% -> -0.26% (64); the square's, whose
     # faces lie on the lattice, +3.97% -> +4.27% and +1.30% -> +1.50%
-    no_slip: {mode: distance}
+    # and fitted by a parabola in the wall distance, not a line: the linear extrapolation
+    # under-drags a throat at second order (fluid band between solid slabs, 64 across: k
+    # +11.1 / +3.5 / +1.16% at 5 / 9 / 16 dx wide; quadratic +3.9 / +1.25 / +0.43%). At 64
+    # across without / with it: random medium +7.3 / +4.2%, Berea +6.4 / +2.4%, cylinder
+    # +0.45 / +0.23%, square +2.20 / +1.58%
+    no_slip: {mode: quadratic}
 study_scheme: corrected
 # The study scheme in the channels (validation, benchmark, peer comparison, channel stability
 # study) with the terms a straight laminar channel does not need switched off, and so

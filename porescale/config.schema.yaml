@@ -65,7 +65,7 @@ $defs:
         type: object
         additionalProperties: false
         properties:
-          mode: {enum: [adami, distance]}
+          mode: {enum: [adami, distance, quadratic]}
           max_ratio: {type: number, minimum: 1, maximum: 10}
           min_distance: {type: number, exclusiveMinimum: 0, maximum: 1}
       time_step:

@@ -389,6 +389,14 @@ def solid_boundary_values(pos, vel, rho, prs, n_fluid, n_total, h, body_x, body_
       vel_w = -min(d_w / d_f, max_ratio) v~_w,
     exact for a velocity linear in the wall distance, and so the no-slip sits on the true
     (curved) surface rather than on the lattice staircase. Adami's value is the ratio 1.
+
+    surface[6] True (mode quadratic): the fluid neighbours' velocities are fitted by
+    v = a n + c n^2 in their distance n from the surface (kernel-weighted least squares,
+    through zero at the surface), and vel_w = -a d_w + c d_w^2: exact for a parabolic
+    profile, as in a pressure- or force-driven throat, where the linear extrapolation
+    under-drags at second order. Its size is capped at max_ratio |v~_w|; where the fit is
+    ill-conditioned (the neighbours' distances spread over less than ~dx / 4) the linear
+    value is used.
     """
     inv_h = 1.0 / h
     norm = norm_2d(h)
@@ -400,6 +408,13 @@ def solid_boundary_values(pos, vel, rho, prs, n_fluid, n_total, h, body_x, body_
         sv = 0.0
         sp = 0.0
         sd = 0.0
+        s2 = 0.0
+        s3 = 0.0
+        s4 = 0.0
+        su1 = 0.0
+        su2 = 0.0
+        sv1 = 0.0
+        sv2 = 0.0
         for k in range(nbr_count[w]):
             f = nbr[w, k]
             if f >= n_fluid:
@@ -412,7 +427,18 @@ def solid_boundary_values(pos, vel, rho, prs, n_fluid, n_total, h, body_x, body_
             sv += vel[f, 1] * wgt
             sp += (prs[f, 0] + rho[f] * (body_x * dx + body_y * dy)) * wgt
             if surface is not None:
-                sd += wgt * surface[5][f]
+                d = surface[5][f]
+                sd += wgt * d
+                if surface[6]:
+                    wd = wgt * d
+                    wd2 = wd * d
+                    s2 += wd2
+                    s3 += wd2 * d
+                    s4 += wd2 * d * d
+                    su1 += wd * vel[f, 0]
+                    su2 += wd2 * vel[f, 0]
+                    sv1 += wd * vel[f, 1]
+                    sv2 += wd2 * vel[f, 1]
         if sw > 0.0:
             p = max(sp / sw, p_background - 0.9 * p0)
             ratio = 1.0
@@ -420,6 +446,25 @@ def solid_boundary_values(pos, vel, rho, prs, n_fluid, n_total, h, body_x, body_
                 ratio = min(surface[4][w - n_fluid] * sw / sd, surface[2])
             vel[w, 0] = -ratio * su / sw
             vel[w, 1] = -ratio * sv / sw
+            if surface is not None and surface[6]:
+                det = s2 * s4 - s3 * s3
+                # det / s2^2 is the variance of n under the weights W n^2: below
+                # min_distance^2 ((dx / 4)^2) the neighbours do not determine a curvature
+                if det > surface[3] * surface[3] * s2 * s2:
+                    dw = surface[4][w - n_fluid]
+                    au = (su1 * s4 - su2 * s3) / det
+                    cu = (su2 * s2 - su1 * s3) / det
+                    av = (sv1 * s4 - sv2 * s3) / det
+                    cv = (sv2 * s2 - sv1 * s3) / det
+                    gu = -au * dw + cu * dw * dw
+                    gv = -av * dw + cv * dw * dw
+                    cap = surface[2] * math.sqrt(su * su + sv * sv) / sw
+                    size = math.sqrt(gu * gu + gv * gv)
+                    if size > cap:
+                        gu *= cap / size
+                        gv *= cap / size
+                    vel[w, 0] = gu
+                    vel[w, 1] = gv
         else:
             p = p_background
             vel[w, 0] = 0.0

@@ -91,7 +91,7 @@ class Scheme:
     repulsion_cutoff_ratio: float = 0.5
     repulsion_p1: float = 12.0
     repulsion_p2: float = 4.0
-    no_slip: str = "adami"              # adami | distance (see physics.solid_boundary_values)
+    no_slip: str = "adami"              # adami | distance | quadratic (physics.solid_boundary_values)
     no_slip_max_ratio: float = 6.0
     no_slip_min_distance: float = 0.25  # in units of dx
     time_step_mode: str = "auto"
@@ -391,15 +391,17 @@ class Solver:
         """The ``surface`` argument of ``physics.solid_boundary_values``: None for Adami's
         no-slip or a scene without solid; else the distance raster, its spacing, the ratio
         cap, the smallest fluid distance [m], the depth of each solid particle [m] (solids
-        never move, so once) and room for the fluid distances of each step."""
-        if scheme.no_slip != "distance" or scene.n_solid == 0:
+        never move, so once), room for the fluid distances of each step, and whether the
+        fit is quadratic (mode quadratic)."""
+        if scheme.no_slip == "adami" or scene.n_solid == 0:
             return None
         raster = np.ascontiguousarray(scene.surface_distance, dtype=np.float64)
         spacing = float(scene.surface_spacing)
         depth = np.maximum(-physics.surface_distances(
             np.ascontiguousarray(scene.solid_positions, dtype=np.float64), raster, spacing), 0.0)
         return (raster, spacing, float(scheme.no_slip_max_ratio),
-                float(scheme.no_slip_min_distance * dx), depth, np.zeros(scene.n_fluid))
+                float(scheme.no_slip_min_distance * dx), depth, np.zeros(scene.n_fluid),
+                scheme.no_slip == "quadratic")
 
     def _validate_output_times(self):
         dt_s = self.control.sample_interval

@@ -247,6 +247,51 @@ def test_distance_no_slip_extrapolates_a_linear_wall_profile_exactly(config):
     assert np.abs(result["adami"][face] - expected).max() > 0.3 * a * dx
 
 
+def _solid_values(config, scene, mode):
+    """u_x of the solid particles from the fluid's velocities, no-slip ``mode``."""
+    from sphcore.physics import fluid_surface_distances, solid_boundary_values
+
+    solver = Solver(scene, _scheme(config, no_slip=mode),
+                    Control(stop="steps", steps=1, sample_interval=1e-3))
+    st, n = solver.state, scene.n_fluid
+    integrator.rebuild_neighbours(st[0], st[11], n, solver.n_total, solver.geometry,
+                                  solver.grid)
+    ph, g = solver.physics, solver.geometry
+    fluid_surface_distances(st[0], n, ph[-1])
+    solid_boundary_values(st[0], st[1], st[2], st[10], n, solver.n_total, ph[1], ph[4],
+                          ph[5], ph[6], ph[7], ph[8], ph[9], ph[10], g[0], g[1], g[2],
+                          g[3], solver.grid[6], solver.grid[7], ph[-1])
+    return st[1][n:, 0].copy()
+
+
+def test_quadratic_no_slip_extrapolates_a_parabolic_wall_profile_exactly(config):
+    # u_x = a d + c d^2 (d: distance from the nearest face of the square), the profile of
+    # a force- or pressure-driven throat near its wall: the quadratic no-slip extrapolates
+    # it to the solid particles under the middle of a face exactly, the linear one leaves
+    # an error of the order c d_w (<n^2> / <n> + d_w) that under-drags a narrow throat
+    geometry = square_cell(0.5e-3)
+    scene = porous_cell(geometry, 32, 0.2, 1e-6, 1.1)
+    dx = scene.spacing
+    # [1/s], [1/(m s)]: c d / a = -0.08 at the deepest solid layer, inside the cap of
+    # max_ratio |v~_w| (a 5 dx throat reaches -0.5 there; the slab check did not hit the cap)
+    a, c = 10.0, -1.0e4
+    d_fluid = geometry.distance_to_solid(scene.positions[:, 0], scene.positions[:, 1])
+    scene.velocities[:, 0] = a * d_fluid + c * d_fluid**2
+    sx, sy = scene.solid_positions[:, 0], scene.solid_positions[:, 1]
+    depth = -geometry.distance_to_solid(sx, sy)
+    face = (np.abs(sy - 0.5e-3) < 0.08e-3) & (np.abs(np.abs(sx - 0.5e-3) - 0.25e-3) < 3.3 * dx)
+    assert face.sum() >= 12
+    expected = -a * depth[face] + c * depth[face]**2
+    quadratic = _solid_values(config, scene, "quadratic")[face]
+    linear = _solid_values(config, scene, "distance")[face]
+    assert np.abs(quadratic - expected).max() < 1e-9 * a * dx
+    assert np.abs(linear - expected).max() > 0.1 * abs(c) * dx**2
+    # a linear profile stays exact
+    scene.velocities[:, 0] = a * d_fluid
+    assert np.abs(_solid_values(config, scene, "quadratic")[face]
+                  + a * depth[face]).max() < 1e-9 * a * dx
+
+
 def _shear_wave_viscosity(config, positions, n, side, amplitude):
     """Effective viscosity [m^2/s] of the cell scheme from the decay of u_x = U sin(k y)
     in a doubly periodic box: the fitted decay rate of the mode over 0.01-0.04 s over
