@@ -74,14 +74,14 @@ def _fem(config, geometry):
 
 
 # the fast check of the 32/64/128 study (results/cells/*.json), at 24 across. Measured with
-# the study scheme (distance-aware no-slip, no artificial stress): square k +8.0%, profile
-# L2 9.2% (x = L/2) and 7.3% (x = L), scatter 2.3e-3; cylinder k +1.4%, 9.4% and 0.7%,
-# scatter 3.6e-3. With the artificial stress (the scheme before): square +7.1%, 8.4%, 5.8%;
-# cylinder +0.75%, 8.2%, 1.3%: its drag, which does not vanish with resolution, offset part
-# of the coarse lattice's positive error. The bounds leave about 1.2x room, and 2% in k for
-# the ~1% run-to-run spread (the steady stop moves with the particle noise)
-BOUNDS = {"square": ((0.0, 0.097), {"mid": 0.11, "outlet": 0.088}),
-          "cylinder": ((-0.02, 0.03), {"mid": 0.113, "outlet": 0.03})}
+# the study scheme (quadratic no-slip, no artificial stress): square k +4.9%, profile L2
+# 7.1% (x = L/2) and 3.5% (x = L), scatter 4.5e-3; cylinder k -0.02%, 9.0% and 1.2%,
+# scatter 3.2e-3. With the linear no-slip: square +8.0%, 9.2%, 7.3%; cylinder +1.4%, 9.4%,
+# 0.7%. With the artificial stress as well (the scheme before): square +7.1%, 8.4%, 5.8%;
+# cylinder +0.75%, 8.2%, 1.3%. The bounds leave about 1.2x room, and 1-2% in k for the ~1%
+# run-to-run spread (the steady stop moves with the particle noise)
+BOUNDS = {"square": ((0.0, 0.065), {"mid": 0.085, "outlet": 0.043}),
+          "cylinder": ((-0.02, 0.03), {"mid": 0.108, "outlet": 0.015})}
 SCATTER_BOUND = 7.5e-3
 
 
@@ -152,8 +152,9 @@ def test_warm_start_reaches_the_cold_steady_state(config):
 def test_random_medium_at_64_close_to_fem(config):
     # measured: SPH k +6.0% against FEM on the exact discs (throats of 5 spacings) with
     # Adami's no-slip, +5.7% with the distance-aware one (the workflow's medium, b = 0.2),
-    # +7.3% without the artificial stress (the study scheme now; its drag had hidden part of
-    # the lattice's error: at 128 across +1.6% without it, -0.2% with). Bound: ~1.2x room
+    # +7.3% without the artificial stress (its drag had hidden part of the lattice's error:
+    # at 128 across +1.6% without it, -0.2% with), +4.2% with the quadratic no-slip as well
+    # (the study scheme now). Bound: ~1.2x room and 1% for the run-to-run spread
     from femref.cells import solve_level
     from porescale import media
 
@@ -164,7 +165,7 @@ def test_random_medium_at_64_close_to_fem(config):
     scene = porous_cell(cell, 64, 0.2, scheme.viscosity, scheme.smoothing_length_ratio)
     control = Control(stop="steady", steady_tolerance=1e-2, max_time=2.0, sample_interval=0.01)
     record, _, _, _ = porous_flow(scene, cell, scheme, control, 0.3, 3, 1)
-    assert abs(record["k_darcy"] / fem["k_darcy"] - 1.0) < 0.09
+    assert abs(record["k_darcy"] / fem["k_darcy"] - 1.0) < 0.06
 
 
 def test_surface_distance_of_an_image_matches_its_pixel_boundary():
@@ -267,8 +268,10 @@ def _solid_values(config, scene, mode):
 def test_quadratic_no_slip_extrapolates_a_parabolic_wall_profile_exactly(config):
     # u_x = a d + c d^2 (d: distance from the nearest face of the square), the profile of
     # a force- or pressure-driven throat near its wall: the quadratic no-slip extrapolates
-    # it to the solid particles under the middle of a face exactly, the linear one leaves
-    # an error of the order c d_w (<n^2> / <n> + d_w) that under-drags a narrow throat
+    # it exactly to the first solid layer under the middle of a face, the linear one leaves
+    # an error of the order c d_w (<n^2> / <n> + d_w) that under-drags a narrow throat. The
+    # deeper layers see essentially one fluid row (the spread of their neighbours'
+    # distances is below min_distance): they keep the linear value
     geometry = square_cell(0.5e-3)
     scene = porous_cell(geometry, 32, 0.2, 1e-6, 1.1)
     dx = scene.spacing
@@ -284,8 +287,11 @@ def test_quadratic_no_slip_extrapolates_a_parabolic_wall_profile_exactly(config)
     expected = -a * depth[face] + c * depth[face]**2
     quadratic = _solid_values(config, scene, "quadratic")[face]
     linear = _solid_values(config, scene, "distance")[face]
-    assert np.abs(quadratic - expected).max() < 1e-9 * a * dx
-    assert np.abs(linear - expected).max() > 0.1 * abs(c) * dx**2
+    first = depth[face] < dx
+    assert first.sum() >= 6
+    assert np.abs(quadratic - expected)[first].max() < 1e-9 * a * dx
+    assert np.abs(linear - expected)[first].min() > 0.1 * abs(c) * dx**2
+    assert np.abs(quadratic - linear)[~first].max() < 1e-9 * a * dx
     # a linear profile stays exact
     scene.velocities[:, 0] = a * d_fluid
     assert np.abs(_solid_values(config, scene, "quadratic")[face]
