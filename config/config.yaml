@@ -111,12 +111,12 @@ schemes:
     # the no-slip extrapolated to the true surface: the cylinder cell's permeability against
     # FEM went -1.73% -> +0.44% (32 across) and -0.91% -> -0.26% (64); the square's, whose
     # faces lie on the lattice, +3.97% -> +4.27% and +1.30% -> +1.50%
-    # and fitted by a parabola in the wall distance, not a line: the linear extrapolation
-    # under-drags a throat at second order (fluid band between solid slabs, 64 across: k
-    # +11.1 / +3.5 / +1.16% at 5 / 9 / 16 dx wide; quadratic +3.9 / +1.25 / +0.43%). At 64
-    # across without / with it: random medium +7.3 / +4.2%, Berea +6.4 / +2.4%, cylinder
-    # +0.45 / +0.23%, square +2.20 / +1.58%
-    no_slip: {mode: quadratic}
+    no_slip: {mode: distance}
+    # mode quadratic (a parabola fitted in the wall distance, not a line) is built but not
+    # used: it removes most of the linear extrapolation's second-order under-drag in
+    # throats (fluid band between solid slabs, 64 across: k +11.1 / +3.5 / +1.16% at 5 / 9
+    # / 16 dx wide -> +3.9 / +1.25 / +0.43%; random medium at 64 +7.3 -> +4.2%), but the
+    # cylinder cell at 128 across stopped on the density guard with it (t = 0.165 s)
 study_scheme: corrected
 # The study scheme in the channels (validation, benchmark, peer comparison, channel stability
 # study) with the terms a straight laminar channel does not need switched off, and so

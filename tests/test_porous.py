@@ -74,14 +74,15 @@ def _fem(config, geometry):
 
 
 # the fast check of the 32/64/128 study (results/cells/*.json), at 24 across. Measured with
-# the study scheme (quadratic no-slip, no artificial stress): square k +4.9%, profile L2
-# 7.1% (x = L/2) and 3.5% (x = L), scatter 4.5e-3; cylinder k -0.02%, 9.0% and 1.2%,
-# scatter 3.2e-3. With the linear no-slip: square +8.0%, 9.2%, 7.3%; cylinder +1.4%, 9.4%,
-# 0.7%. With the artificial stress as well (the scheme before): square +7.1%, 8.4%, 5.8%;
-# cylinder +0.75%, 8.2%, 1.3%. The bounds leave about 1.2x room, and 1-2% in k for the ~1%
-# run-to-run spread (the steady stop moves with the particle noise)
-BOUNDS = {"square": ((0.0, 0.065), {"mid": 0.085, "outlet": 0.043}),
-          "cylinder": ((-0.02, 0.03), {"mid": 0.108, "outlet": 0.015})}
+# the study scheme (distance-aware linear no-slip, no artificial stress): square k +8.0%,
+# profile L2 9.2% (x = L/2) and 7.3% (x = L), scatter 2.3e-3; cylinder k +1.4%, 9.4% and
+# 0.7%, scatter 3.6e-3. With the artificial stress (the scheme before): square +7.1%, 8.4%,
+# 5.8%; cylinder +0.75%, 8.2%, 1.3%: its drag, which does not vanish with resolution,
+# offset part of the coarse lattice's positive error. (With the quadratic no-slip, not
+# used: square +4.9%, 7.1%, 3.5%; cylinder -0.02%, 9.0%, 1.2%.) The bounds leave about 1.2x
+# room, and 2% in k for the ~1% run-to-run spread (the steady stop moves with the noise)
+BOUNDS = {"square": ((0.0, 0.097), {"mid": 0.11, "outlet": 0.088}),
+          "cylinder": ((-0.02, 0.03), {"mid": 0.113, "outlet": 0.03})}
 SCATTER_BOUND = 7.5e-3
 
 
@@ -152,9 +153,8 @@ def test_warm_start_reaches_the_cold_steady_state(config):
 def test_random_medium_at_64_close_to_fem(config):
     # measured: SPH k +6.0% against FEM on the exact discs (throats of 5 spacings) with
     # Adami's no-slip, +5.7% with the distance-aware one (the workflow's medium, b = 0.2),
-    # +7.3% without the artificial stress (its drag had hidden part of the lattice's error:
-    # at 128 across +1.6% without it, -0.2% with), +4.2% with the quadratic no-slip as well
-    # (the study scheme now). Bound: ~1.2x room and 1% for the run-to-run spread
+    # +7.3% without the artificial stress (the study scheme now; its drag had hidden part of
+    # the lattice's error: at 128 across +1.6% without it, -0.2% with). Bound: ~1.2x room
     from femref.cells import solve_level
     from porescale import media
 
@@ -165,7 +165,7 @@ def test_random_medium_at_64_close_to_fem(config):
     scene = porous_cell(cell, 64, 0.2, scheme.viscosity, scheme.smoothing_length_ratio)
     control = Control(stop="steady", steady_tolerance=1e-2, max_time=2.0, sample_interval=0.01)
     record, _, _, _ = porous_flow(scene, cell, scheme, control, 0.3, 3, 1)
-    assert abs(record["k_darcy"] / fem["k_darcy"] - 1.0) < 0.06
+    assert abs(record["k_darcy"] / fem["k_darcy"] - 1.0) < 0.09
 
 
 def test_surface_distance_of_an_image_matches_its_pixel_boundary():
