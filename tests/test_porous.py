@@ -210,44 +210,6 @@ def test_surface_distance_wrapped_by_its_reach_equals_the_tiled_one_within_it():
     assert np.array_equal(wrapped[~within], np.sign(tiled[~within]) * reach)
 
 
-def test_distance_no_slip_extrapolates_a_linear_wall_profile_exactly(config):
-    # u_x = a d (d: distance from the nearest face of the square) is linear in the wall
-    # distance near the middle of a face; the distance-aware no-slip extrapolates it to
-    # every solid particle there exactly, Adami's value (minus the Shepard average) does not
-    from sphcore.physics import fluid_surface_distances, solid_boundary_values
-
-    geometry = square_cell(0.5e-3)
-    scene = porous_cell(geometry, 32, 0.2, 1e-6, 1.1)
-    dx = scene.spacing
-    a = 10.0                                      # [1/s]
-    d_fluid = geometry.distance_to_solid(scene.positions[:, 0], scene.positions[:, 1])
-    scene.velocities[:, 0] = a * d_fluid
-    result = {}
-    for mode in ("adami", "distance"):
-        solver = Solver(scene, _scheme(config, no_slip=mode),
-                        Control(stop="steps", steps=1, sample_interval=1e-3))
-        st, n = solver.state, scene.n_fluid
-        integrator.rebuild_neighbours(st[0], st[11], n, solver.n_total, solver.geometry,
-                                      solver.grid)
-        ph, g = solver.physics, solver.geometry
-        fluid_surface_distances(st[0], n, ph[-1])
-        solid_boundary_values(st[0], st[1], st[2], st[10], n, solver.n_total, ph[1], ph[4],
-                              ph[5], ph[6], ph[7], ph[8], ph[9], ph[10], g[0], g[1], g[2],
-                              g[3], solver.grid[6], solver.grid[7], ph[-1])
-        result[mode] = st[1][n:, 0].copy()
-    sx, sy = scene.solid_positions[:, 0], scene.solid_positions[:, 1]
-    depth = -geometry.distance_to_solid(sx, sy)
-    # solid particles under the middle third of the faces x = 0.25 mm and x = 0.75 mm, whose
-    # fluid neighbours all lie beyond that one face
-    face = (np.abs(sy - 0.5e-3) < 0.08e-3) & (np.abs(np.abs(sx - 0.5e-3) - 0.25e-3) < 3.3 * dx)
-    assert face.sum() >= 12
-    expected = -a * depth[face]
-    assert np.abs(result["distance"][face] - expected).max() < 1e-9 * a * dx
-    # Adami's value is off by the difference between the particle's depth and the mean
-    # fluid distance: a large error for the first layers
-    assert np.abs(result["adami"][face] - expected).max() > 0.3 * a * dx
-
-
 def _solid_values(config, scene, mode):
     """u_x of the solid particles from the fluid's velocities, no-slip ``mode``."""
     from sphcore.physics import fluid_surface_distances, solid_boundary_values
@@ -263,6 +225,30 @@ def _solid_values(config, scene, mode):
                           ph[5], ph[6], ph[7], ph[8], ph[9], ph[10], g[0], g[1], g[2],
                           g[3], solver.grid[6], solver.grid[7], ph[-1])
     return st[1][n:, 0].copy()
+
+
+def test_distance_no_slip_extrapolates_a_linear_wall_profile_exactly(config):
+    # u_x = a d (d: distance from the nearest face of the square) is linear in the wall
+    # distance near the middle of a face; the distance-aware no-slip extrapolates it to
+    # every solid particle there exactly, Adami's value (minus the Shepard average) does not
+    geometry = square_cell(0.5e-3)
+    scene = porous_cell(geometry, 32, 0.2, 1e-6, 1.1)
+    dx = scene.spacing
+    a = 10.0                                      # [1/s]
+    d_fluid = geometry.distance_to_solid(scene.positions[:, 0], scene.positions[:, 1])
+    scene.velocities[:, 0] = a * d_fluid
+    result = {mode: _solid_values(config, scene, mode) for mode in ("adami", "distance")}
+    sx, sy = scene.solid_positions[:, 0], scene.solid_positions[:, 1]
+    depth = -geometry.distance_to_solid(sx, sy)
+    # solid particles under the middle third of the faces x = 0.25 mm and x = 0.75 mm, whose
+    # fluid neighbours all lie beyond that one face
+    face = (np.abs(sy - 0.5e-3) < 0.08e-3) & (np.abs(np.abs(sx - 0.5e-3) - 0.25e-3) < 3.3 * dx)
+    assert face.sum() >= 12
+    expected = -a * depth[face]
+    assert np.abs(result["distance"][face] - expected).max() < 1e-9 * a * dx
+    # Adami's value is off by the difference between the particle's depth and the mean
+    # fluid distance: a large error for the first layers
+    assert np.abs(result["adami"][face] - expected).max() > 0.3 * a * dx
 
 
 def test_quadratic_no_slip_extrapolates_a_parabolic_wall_profile_exactly(config):
