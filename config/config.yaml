@@ -115,8 +115,9 @@ schemes:
     # mode quadratic (a parabola fitted in the wall distance, not a line) is built but not
     # used: it removes most of the linear extrapolation's second-order under-drag in
     # throats (fluid band between solid slabs, 64 across: k +11.1 / +3.5 / +1.16% at 5 / 9
-    # / 16 dx wide -> +3.9 / +1.25 / +0.43%; random medium at 64 +7.3 -> +4.2%), but the
-    # cylinder cell at 128 across stopped on the density guard with it (t = 0.165 s)
+    # / 16 dx wide -> +3.9 / +1.25 / +0.43%; random medium at 64 +7.3 -> +4.2%). Unbounded
+    # it stopped the cylinder cell at 128 across on the density guard (t = 0.165 s); bounded
+    # (now) that run passes 0.3 s, but the mode has not been through a whole study yet
 study_scheme: corrected
 # The study scheme in the channels (validation, benchmark, peer comparison, channel stability
 # study) with the terms a straight laminar channel does not need switched off, and so

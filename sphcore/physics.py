@@ -394,9 +394,10 @@ def solid_boundary_values(pos, vel, rho, prs, n_fluid, n_total, h, body_x, body_
     v = a n + c n^2 in their distance n from the surface (kernel-weighted least squares,
     through zero at the surface), and vel_w = -a d_w + c d_w^2: exact for a parabolic
     profile, as in a pressure- or force-driven throat, where the linear extrapolation
-    under-drags at second order. Its size is capped at max_ratio |v~_w|; where the fit is
-    ill-conditioned (the neighbours' distances spread over less than ~dx / 4) the linear
-    value is used.
+    under-drags at second order. Its departure from the linear value is bounded by half
+    the linear value (unbounded, the cylinder cell at 128 across stopped on the density
+    guard at t = 0.165 s); where the fit is ill-conditioned (the neighbours' distances
+    spread over less than ~dx / 4) the linear value is used.
     """
     inv_h = 1.0 / h
     norm = norm_2d(h)
@@ -458,13 +459,18 @@ def solid_boundary_values(pos, vel, rho, prs, n_fluid, n_total, h, body_x, body_
                     cv = (sv2 * s2 - sv1 * s3) / det
                     gu = -au * dw + cu * dw * dw
                     gv = -av * dw + cv * dw * dw
-                    cap = surface[2] * math.sqrt(su * su + sv * sv) / sw
-                    size = math.sqrt(gu * gu + gv * gv)
-                    if size > cap:
-                        gu *= cap / size
-                        gv *= cap / size
-                    vel[w, 0] = gu
-                    vel[w, 1] = gv
+                    # the curvature term bounded by half the linear value
+                    lu = vel[w, 0]
+                    lv = vel[w, 1]
+                    du = gu - lu
+                    dv = gv - lv
+                    lim = 0.5 * math.sqrt(lu * lu + lv * lv)
+                    size = math.sqrt(du * du + dv * dv)
+                    if size > lim:
+                        du *= lim / size
+                        dv *= lim / size
+                    vel[w, 0] = lu + du
+                    vel[w, 1] = lv + dv
         else:
             p = p_background
             vel[w, 0] = 0.0
