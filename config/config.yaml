@@ -33,8 +33,9 @@ sph:
     enabled: false
     background_pressure: 1.0     # p_b in units of rho0 c_s^2, acts on positions only
     # Adami et al. (2013)'s momentum term for the particles' drift off the material velocity
-    # (physics.fluid_rates). Off: it moves the cylinder cell's k by +0.2% at 32 across and
-    # +0.01% at 64 (stability sweep `drift_correction`), at the cost of a pair term
+    # (physics.fluid_rates; needs enabled: true). Off: it moved the cylinder cell's k by
+    # +0.2 / +0.01 points at 32 / 64 across with the artificial stress on (single runs),
+    # +0.11 at 32 without it (stability sweep `drift_correction`), at the cost of a pair term
     drift_correction: false
   wall_repulsion:
     enabled: true

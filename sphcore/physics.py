@@ -459,7 +459,7 @@ def solid_boundary_values(pos, vel, rho, prs, n_fluid, n_total, h, body_x, body_
                     cv = (sv2 * s2 - sv1 * s3) / det
                     gu = -au * dw + cu * dw * dw
                     gv = -av * dw + cv * dw * dw
-                    # the curvature term bounded by half the linear value
+                    # the fit's departure from the linear value bounded by half of it
                     lu = vel[w, 0]
                     lv = vel[w, 1]
                     du = gu - lu

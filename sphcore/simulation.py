@@ -91,7 +91,7 @@ class Scheme:
     repulsion_cutoff_ratio: float = 0.5
     repulsion_p1: float = 12.0
     repulsion_p2: float = 4.0
-    no_slip: str = "adami"              # adami | distance | quadratic (physics.solid_boundary_values)
+    no_slip: str = "adami"              # adami | distance | quadratic (see physics)
     no_slip_max_ratio: float = 6.0
     no_slip_min_distance: float = 0.25  # in units of dx
     time_step_mode: str = "auto"
@@ -343,7 +343,6 @@ class Solver:
             np.vstack([scene.velocities, np.zeros_like(scene.solid_positions)]), rho0)
         self.solid_raster = np.ascontiguousarray(scene.solid_raster, dtype=np.bool_)
         mass = scheme.rest_density * dx * dx
-        self.corrected_drift = scheme.transport_velocity and scheme.drift_correction
         p0 = reference_pressure(self.sound_speed, scheme.rest_density, scheme.gamma)
         v_scale = max(scene.velocity_scale, 1e-30)
         # switched-off terms are None: Numba compiles the pair loop without them
@@ -364,7 +363,7 @@ class Solver:
              float(scheme.repulsion_p2)) if scheme.wall_repulsion else None,
             float(0.5 * self.dt * scheme.transport_pressure * scheme.rest_density
                   * self.sound_speed**2) if scheme.transport_velocity else None,
-            True if self.corrected_drift else None,
+            True if scheme.transport_velocity and scheme.drift_correction else None,
             (float(scene.u_wall_bottom), float(scene.u_wall_top))
             if (scene.wall_bottom or scene.wall_top) else None,
             self._no_slip_surface(scene, scheme, dx),
