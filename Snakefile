@@ -9,6 +9,7 @@ configfile: str(Path(workflow.basedir) / "config" / "config.yaml")
 
 
 include: "workflow/rules/common.smk"
+include: "workflow/rules/sph.smk"
 include: "workflow/rules/validation.smk"
 include: "workflow/rules/fem.smk"
 include: "workflow/rules/cells.smk"

@@ -109,16 +109,18 @@ schemes:
     # -0.20 / -1.08% (128); random medium +7.3 / +5.7% (64), +1.6 / -0.2% (128); Berea
     # +6.4 / +4.6% (64), +1.6 / +0.2% (128). With it the ladders converge to ~1-2% below FEM
     artificial_stress: {enabled: false}
-    # the no-slip extrapolated to the true surface: the cylinder cell's permeability against
-    # FEM went -1.73% -> +0.44% (32 across) and -0.91% -> -0.26% (64); the square's, whose
-    # faces lie on the lattice, +3.97% -> +4.27% and +1.30% -> +1.50%
-    no_slip: {mode: distance}
-    # mode quadratic (a parabola fitted in the wall distance, not a line) is built but not
-    # used: it removes most of the linear extrapolation's second-order under-drag in
-    # throats (fluid band between solid slabs, 64 across: k +11.1 / +3.5 / +1.16% at 5 / 9
-    # / 16 dx wide -> +3.9 / +1.25 / +0.43%; random medium at 64 +7.3 -> +4.2%). Unbounded
-    # it stopped the cylinder cell at 128 across on the density guard (t = 0.165 s); bounded
-    # (now) that run passes 0.3 s, but the mode has not been through a whole study yet
+    # the no-slip extrapolated to the true surface (mode distance: the cylinder cell's k
+    # against FEM went -1.73% -> +0.44% at 32 across, -0.91% -> -0.26% at 64), and fitted
+    # by a parabola in the wall distance (quadratic): the linear extrapolation under-drags a
+    # parabolic throat profile at second order (fluid band between solid slabs, 64 across:
+    # k +11.1 / +3.5 / +1.16% at 5 / 9 / 16 dx wide, linear; +3.9 / +1.25 / +0.43%,
+    # quadratic). Studies of bca3a7a, linear -> quadratic (that config change alone), k against
+    # FEM at 32 / 64 / 128: square +5.19 / +2.23 / +0.86% -> +3.61 / +1.64 / +0.63%;
+    # cylinder +1.18 / +0.44 / -0.19% -> -0.26 / +0.20 / -0.26%; random medium (b = 0.2) at
+    # 64 +7.3 -> +3.6%, at 128 +1.59 -> +0.97%; Berea +6.4 -> +1.2%, +1.62 -> +0.49%. Same
+    # stable region (dt to 3x, Mach to 0.08). The fit's departure from the linear value is
+    # bounded by half of it: unbounded it stopped the cylinder at 128 on the density guard
+    no_slip: {mode: quadratic}
 study_scheme: corrected
 # The study scheme in the channels (validation, benchmark, peer comparison, channel stability
 # study) with the terms a straight laminar channel does not need switched off, and so
@@ -176,10 +178,20 @@ cells:
     min_throat_spacings: 4.0     # a run whose narrowest gap is fewer spacings is refused
     # the particle flow around an obstacle keeps rearranging, so the mean velocity
     # scatters by 0.03-0.25% about its steady value: the steady test cannot go below that, and
-    # the reported velocities are time averages over `average_time` after it passed
+    # the reported velocities are time averages after it passed: for at least
+    # `min_average_time`, then until the standard error of the mean velocity (AR(1)
+    # estimate, sphcore.porous.mean_standard_error) is at most `average_tolerance` of it,
+    # for at most `average_time`. Replayed on the histories of the a728215 study, which all
+    # averaged 0.2 s: five of the six 64- and 128-across runs stop at 0.10-0.14 s with means
+    # within 0.021% of the 0.2 s ones; the 32-across ones (scatter 0.13-0.22%) keep
+    # 0.14-0.2 s. A 0.05 s minimum was too short to see the slow part of the noise (means
+    # off by up to 0.31%)
     run_control: {steady_tolerance: 3.0e-3, max_time: 2.0}
-    average_time: 0.2            # [s] of averaging after steady state
-    profile_snapshots: 5         # fields averaged for the profiles, spread over that time
+    average_time: 0.2            # [s], longest averaging after steady state
+    min_average_time: 0.1        # [s]
+    average_tolerance: 3.0e-4    # relative standard error of the mean; 0: always average_time
+    profile_snapshots: 5         # fields averaged for the profiles, spread over
+                                 # min_average_time and at the same interval after it
     # the same runs at a larger smoothing length (h / dx): whether the ladder's limit
     # depends on h / dx (at fixed h / dx the SPH operators keep an error as dx -> 0).
     # Measured: cylinder +2.37 / +0.74 / -0.007% at 1.3 dx against +1.18 / +0.44 / -0.19%
@@ -312,7 +324,13 @@ media:
   # throats), so the steady test cannot go below ~1%; the averaging that follows it is what
   # the reported velocities are
   run_control: {steady_tolerance: 1.0e-2, max_time: 2.0}
-  average_time: 0.3              # [s] of averaging after steady state
+  # averaging as in cells.sph; the media's scatter (0.12-0.56%) is larger and their
+  # differences from FEM too (1.6-6.5%): replayed on the a728215 histories (all 0.3 s), the
+  # random medium at 128 across stops at 0.10 s (mean within 0.049%), the Berea model keeps
+  # 0.3 s, and three of the eight 64-across runs stop at 0.10-0.25 s (within 0.086%)
+  average_time: 0.3              # [s], longest averaging after steady state
+  min_average_time: 0.1          # [s]
+  average_tolerance: 1.0e-3      # relative standard error of the mean; 0: always average_time
   fem:                           # Taylor-Hood mesh of each medium, two levels
     size: 2.0e-5                 # [m] global element size of the first level
     surface_size: 1.0e-5         # [m] at solid surfaces

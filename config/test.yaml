@@ -56,6 +56,7 @@ cells:
     resolution: 24
     run_control: {steady_tolerance: 2.0e-2, max_time: 1.0}
     average_time: 0.05
+    min_average_time: 0.03
     profile_snapshots: 2
     smoothing_check: {cells: [cylinder], smoothing_length_ratio: 1.3, resolutions: [16, 24]}
 media:
@@ -67,4 +68,5 @@ media:
   random: {min_gap_spacings: 3.0, seed: 3}   # seed 0 jams at 32 across with this gap
   run_control: {steady_tolerance: 2.0e-2, max_time: 1.0}
   average_time: 0.05
+  min_average_time: 0.03
   fem: {size: 5.0e-5, surface_size: 2.5e-5, corner_size: 5.0e-6}

@@ -123,6 +123,11 @@ def _semantic_problems(config):
                             f"allowed; allowed: values of cells.sph.resolutions "
                             f"{cs['resolutions']} (the check is set beside those runs)")
     med = config["media"]
+    for name, section in (("cells.sph", cs), ("media", med)):
+        if section["min_average_time"] > section["average_time"]:
+            problems.append(f"{name}.min_average_time = {section['min_average_time']} is not "
+                            f"allowed; allowed: <= {name}.average_time = "
+                            f"{section['average_time']} (the longest averaging)")
     wanted = [med["resolution"] * 2**k for k in (1, 2)]
     if med["berea"]["fem_rasters"] != wanted:
         problems.append(f"media.berea.fem_rasters = {med['berea']['fem_rasters']} is not "

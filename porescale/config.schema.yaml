@@ -207,7 +207,7 @@ properties:
         type: object
         additionalProperties: false
         required: [resolutions, resolution, min_throat_spacings, run_control, average_time,
-                   profile_snapshots]
+                   min_average_time, average_tolerance, profile_snapshots]
         properties:
           min_throat_spacings: {$ref: "#/$defs/positive"}
           resolutions:
@@ -225,6 +225,8 @@ properties:
               steady_window: {type: integer, minimum: 1}
               sample_interval: {$ref: "#/$defs/positive"}
           average_time: {$ref: "#/$defs/positive"}
+          min_average_time: {$ref: "#/$defs/positive"}
+          average_tolerance: {$ref: "#/$defs/nonnegative"}
           profile_snapshots: {type: integer, minimum: 1, maximum: 100}
           smoothing_check:
             type: object
@@ -373,7 +375,8 @@ properties:
     type: object
     additionalProperties: false
     required: [cell_size, porosity, resolution, body_forces, min_throat_spacings, berea,
-               random, run_control, average_time, fem, warm_start, check_resolutions]
+               random, run_control, average_time, min_average_time, average_tolerance, fem,
+               warm_start, check_resolutions]
     properties:
       warm_start: {type: boolean}
       check_resolutions:
@@ -423,6 +426,8 @@ properties:
           steady_window: {type: integer, minimum: 1}
           sample_interval: {$ref: "#/$defs/positive"}
       average_time: {$ref: "#/$defs/positive"}
+      min_average_time: {$ref: "#/$defs/positive"}
+      average_tolerance: {$ref: "#/$defs/nonnegative"}
       fem:
         type: object
         additionalProperties: false

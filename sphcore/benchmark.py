@@ -38,7 +38,7 @@ def time_channel(resolution, width, fluid, sph, body_force, steps, repeats=3):
 def run_benchmark(resolutions, threads, steps, width, fluid, sph, body_force, out=sys.stdout):
     """Time every (threads, resolution) case; print a table; return the numbers."""
     start = time.perf_counter()
-    compile_s = jit_warmup(Scheme.from_config(fluid, sph))
+    compile_s = jit_warmup(Scheme.from_config(fluid, sph), scenes=("channel",))
     print(f"JIT compile (or cache load): {compile_s:.2f} s", file=sys.stderr)
     rows = []
     print(f"{'threads':>7} {'across':>6} {'particles':>9} {'steps':>6} {'wall_s':>8} "

@@ -419,8 +419,14 @@ class Solver:
                        f"{vel[culprit, 1]:.3g}) m/s, rho = {rho[culprit]:.6g} kg/m^3)")
         raise SimulationDiverged(criterion, step, step * self.dt, detail, remedy, largest_dev)
 
-    def run(self):
-        """Run to the stop criterion; return a :class:`RunResult`. Raises on divergence."""
+    def run(self, until=None):
+        """Run to the stop criterion; return a :class:`RunResult`. Raises on divergence.
+
+        ``until``, for a run with stop "time" or "steps": a function of the history so far
+        (``{"time", "mean_u", "remaining"}``, one entry per sample) called after each
+        sample; the run stops early when it returns True (e.g. once a time average is
+        known well enough, :func:`sphcore.porous.porous_flow`).
+        """
         ctl, n = self.control, self.scene.n_fluid
         state = self.state
         pos, vel, rho = state[0], state[1], state[2]
@@ -481,6 +487,8 @@ class Solver:
             if ctl.stop == "steady" and steady_now and step >= max(out_steps, default=0):
                 steady, steady_time = True, t
                 break
+            if until is not None and ctl.stop != "steady" and until(history):
+                break
         wall = time.perf_counter() - start
         if ctl.stop == "steady" and not steady:
             raise NotSteady(
@@ -506,13 +514,14 @@ def run(scene, scheme, control):
     return Solver(scene, scheme, control).run()
 
 
-def jit_warmup(*schemes):
-    """Compile (or load from cache) every kernel on a tiny channel and a tiny cell, for the
-    default :class:`Scheme` and each given scheme; return seconds taken.
+def jit_warmup(*schemes, scenes=("channel", "cell")):
+    """Compile (or load from cache) every kernel for each given scheme (none given: the
+    default :class:`Scheme`) on a tiny scene of each kind in ``scenes`` ("channel": mirror
+    walls, no skeleton; "cell": periodic with solid particles); return seconds taken.
 
-    The pair loops are compiled once per combination of switched-on terms (see
-    ``physics.fluid_rates``), so a job passes the scheme it runs: then the run's wall time
-    holds no compilation.
+    The pair loops are compiled once per combination of switched-on terms and scene kind
+    (see ``physics.fluid_rates``), so a job passes the scheme and scene kind it runs: then
+    the run's wall time holds no compilation.
     """
     from .scenes import poiseuille_channel
 
@@ -520,15 +529,20 @@ def jit_warmup(*schemes):
 
     from .porous import porous_cell
 
+    makers = {"channel": lambda: poiseuille_channel(12, 1.0e-3, 0.02, 1.0e-6),
+              "cell": lambda: porous_cell(cylinder_cell(0.5e-3), 12, 0.2, 1.0e-6, 1.1)}
+    unknown = [kind for kind in scenes if kind not in makers]
+    if unknown:
+        raise ValueError(f"jit_warmup: scene kind {unknown[0]!r} is not allowed; allowed: "
+                         f"{', '.join(makers)}")
     start = time.perf_counter()
     control = Control(stop="steps", steps=2, sample_interval=1.0e-3)
     quiet = log.level
     log.setLevel(logging.WARNING)
     try:
-        for scheme in (Scheme(rest_density=1000.0, viscosity=1.0e-6),) + schemes:
-            for scene in (poiseuille_channel(12, 1.0e-3, 0.02, 1.0e-6),
-                          porous_cell(cylinder_cell(0.5e-3), 12, 0.2, 1.0e-6, 1.1)):
-                Solver(scene, scheme, control).run()
+        for scheme in schemes or (Scheme(rest_density=1000.0, viscosity=1.0e-6),):
+            for kind in scenes:
+                Solver(makers[kind](), scheme, control).run()
     finally:
         log.setLevel(quiet)
     return time.perf_counter() - start

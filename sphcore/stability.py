@@ -33,6 +33,15 @@ SWITCHES = ("artificial_stress", "xsph", "wall_repulsion", "transport_velocity",
             "drift_correction")
 
 
+def describe(entry, error_name="error"):
+    """One line on a stability entry: value, verdict and why, steps, error, density."""
+    error = f"{entry['error']:.4g}" if "error" in entry else "-"
+    dev = entry.get("max_density_deviation", math.nan)
+    return (f"{entry['parameter']} = {entry['value']:g}: "
+            f"{'stable' if entry['stable'] else 'UNSTABLE'} ({entry['reason']}) after "
+            f"{entry['steps']} steps, {error_name} {error}, max density deviation {dev:.3g}")
+
+
 def stability_numbers(smoothing_length, dt, sound_speed, velocity_scale, length_scale,
                       viscosity, body_force):
     """The dimensionless numbers that bound an explicit weakly compressible SPH run.

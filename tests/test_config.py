@@ -63,6 +63,8 @@ def test_semantic_checks(config):
         "transport_velocity", {"drift_correction": True}))
     assert "schemes.paper: transport_velocity.drift_correction = true" in msg
     assert "enabled = false" in msg
+    msg = _bad(config, lambda c: c["media"].__setitem__("min_average_time", 0.5))
+    assert "media.min_average_time = 0.5" in msg and "media.average_time = 0.3" in msg
 
 
 def test_missing_file():
@@ -86,6 +88,8 @@ def test_channel_overrides_apply_to_the_study_scheme_in_channels_only(config):
     # the cells: the transport velocity, and no artificial stress (its drag does not vanish
     # with resolution)
     assert cell["transport_velocity"]["enabled"] and not cell["artificial_stress"]["enabled"]
+    # and the no-slip fitted by a parabola in the wall distance (throat profiles)
+    assert cell["no_slip"]["mode"] == "quadratic"
     # particles re-sorted by cell where the flow mixes them, not in the channels
     assert cell["sort_by_cell"] and not channel["sort_by_cell"]
     # the paper's scheme runs with its own terms everywhere

@@ -74,15 +74,14 @@ def _fem(config, geometry):
 
 
 # the fast check of the 32/64/128 study (results/cells/*.json), at 24 across. Measured with
-# the study scheme (distance-aware linear no-slip, no artificial stress): square k +8.0%,
-# profile L2 9.2% (x = L/2) and 7.3% (x = L), scatter 2.3e-3; cylinder k +1.4%, 9.4% and
-# 0.7%, scatter 3.6e-3. With the artificial stress (the scheme before): square +7.1%, 8.4%,
-# 5.8%; cylinder +0.75%, 8.2%, 1.3%: its drag, which does not vanish with resolution,
-# offset part of the coarse lattice's positive error. (With the quadratic no-slip, not
-# used: square +4.9%, 7.1%, 3.5%; cylinder -0.02%, 9.0%, 1.2%.) The bounds leave about 1.2x
-# room, and 2% in k for the ~1% run-to-run spread (the steady stop moves with the noise)
-BOUNDS = {"square": ((0.0, 0.097), {"mid": 0.11, "outlet": 0.088}),
-          "cylinder": ((-0.02, 0.03), {"mid": 0.113, "outlet": 0.03})}
+# the study scheme (quadratic no-slip, no artificial stress): square k +4.71%, profile L2
+# 6.09% (x = L/2) and 2.92% (x = L), scatter 1.8e-3; cylinder k -0.41%, 8.25% and 1.13%,
+# scatter 3.0e-3. With the linear (distance) no-slip, the scheme before: square +8.0%, 9.2%,
+# 7.3%; cylinder +1.4%, 9.4%, 0.7%. The bounds leave about 1.2x room, 2% in k for the ~1%
+# run-to-run spread (the steady stop moves with the noise), and the cylinder's small outlet
+# difference 2% (it moved between 0.7% and 1.3% with the scheme changes)
+BOUNDS = {"square": ((0.0, 0.057), {"mid": 0.073, "outlet": 0.035}),
+          "cylinder": ((-0.025, 0.02), {"mid": 0.099, "outlet": 0.02})}
 SCATTER_BOUND = 7.5e-3
 
 
@@ -107,6 +106,47 @@ def test_coarse_cell_permeability_and_profiles_close_to_fem(config, name):
     # every fluid particle stayed out of the solid (the guard would have stopped the run)
     assert not geometry.solid_mask(final.positions[:, 0], final.positions[:, 1]).any()
     assert len(history["time"]) == len(history["mean_u"]) > 10
+
+
+def test_mean_standard_error_of_white_and_correlated_noise():
+    # ensembles of synthetic series against the spread of their own means
+    from sphcore.porous import mean_standard_error
+
+    rng = np.random.default_rng(0)
+    for rho, n, lo, hi in ((0.0, 40, 0.9, 1.15), (0.5, 40, 0.85, 1.1), (0.5, 10, 0.7, 1.0)):
+        noise = rng.standard_normal((2000, n + 100))
+        x = np.zeros_like(noise)
+        for k in range(1, x.shape[1]):
+            x[:, k] = rho * x[:, k - 1] + np.sqrt(1.0 - rho**2) * noise[:, k]
+        x = x[:, 100:]
+        estimates = np.array([mean_standard_error(series) for series in x])
+        assert lo < np.median(estimates) / x.mean(axis=1).std() < hi, (rho, n)
+    assert mean_standard_error([2.0, 2.0, 2.0, 2.0]) == 0.0
+    assert mean_standard_error([1.0, 2.0]) == np.inf
+    # a drift is not a well-known mean: its error is far above the white-noise formula
+    ramp = np.linspace(0.0, 1.0, 20)
+    assert mean_standard_error(ramp) > 5.0 * ramp.std() / np.sqrt(ramp.size)
+
+
+def test_averaging_stops_once_the_mean_is_known_well_enough(config):
+    geometry = square_cell(0.5e-3)
+    scheme = _scheme(config)
+    control = Control(stop="steady", steady_tolerance=2e-2, max_time=1.0, sample_interval=0.01)
+    records = {}
+    for tolerance in (0.5, 1e-9):
+        scene = porous_cell(geometry, 16, 0.2, scheme.viscosity, scheme.smoothing_length_ratio)
+        record, profiles, final, _ = porous_flow(
+            scene, geometry, scheme, control, 0.08, 3, profile_snapshots=2,
+            average_tolerance=tolerance, min_average_time=0.04)
+        records[tolerance] = record, len(final.snapshots)
+    # loose: at the minimum, profile fields every 0.02 s; impossible: the longest averaging
+    assert records[0.5][0]["average_time"] == pytest.approx(0.04)
+    assert records[0.5][1] == 2 and records[0.5][0]["standard_error"] <= 0.5
+    assert records[1e-9][0]["average_time"] == pytest.approx(0.08)
+    assert records[1e-9][1] == 4 and records[1e-9][0]["standard_error"] > 1e-9
+    with pytest.raises(ValueError, match="min_average_time = 0.1 s is not allowed"):
+        porous_flow(porous_cell(geometry, 16, 0.2, scheme.viscosity, 1.1), geometry, scheme,
+                    control, 0.05, 3, average_tolerance=1e-3, min_average_time=0.1)
 
 
 def test_mean_velocity_is_linear_in_the_body_force(config):
@@ -150,11 +190,29 @@ def test_warm_start_reaches_the_cold_steady_state(config):
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("name", ["square", "cylinder"])
+def test_cells_at_64_within_the_three_percent_target(config, name):
+    # issue 5's target at the paper's resolution: k and both profiles within 3% of FEM
+    geometry = CELLS[name]()
+    k_fem, fem_profiles = _fem(config, geometry)
+    scheme = _scheme(config)
+    scene = porous_cell(geometry, 64, 0.2, scheme.viscosity, scheme.smoothing_length_ratio)
+    control = Control(stop="steady", steady_tolerance=3e-3, max_time=1.0, sample_interval=0.01)
+    record, profiles, _, _ = porous_flow(scene, geometry, scheme, control, 0.2, 51,
+                                         profile_snapshots=5)
+    assert abs(record["k_darcy"] / k_fem - 1.0) < 0.03
+    for line in ("mid", "outlet"):
+        ref = fem_profiles[line]
+        assert np.linalg.norm(profiles[line] - ref) / np.linalg.norm(ref) < 0.03
+
+
+@pytest.mark.slow
 def test_random_medium_at_64_close_to_fem(config):
     # measured: SPH k +6.0% against FEM on the exact discs (throats of 5 spacings) with
     # Adami's no-slip, +5.7% with the distance-aware one (the workflow's medium, b = 0.2),
-    # +7.3% without the artificial stress (the study scheme now; its drag had hidden part of
-    # the lattice's error: at 128 across +1.6% without it, -0.2% with). Bound: ~1.2x room
+    # +7.3% with it and without the artificial stress (whose drag had hidden part of the
+    # lattice's error), +3.6% with the quadratic no-slip (the study scheme now; the study
+    # run). Bound: the issue's target of 5%
     from femref.cells import solve_level
     from porescale import media
 
@@ -165,7 +223,7 @@ def test_random_medium_at_64_close_to_fem(config):
     scene = porous_cell(cell, 64, 0.2, scheme.viscosity, scheme.smoothing_length_ratio)
     control = Control(stop="steady", steady_tolerance=1e-2, max_time=2.0, sample_interval=0.01)
     record, _, _, _ = porous_flow(scene, cell, scheme, control, 0.3, 3, 1)
-    assert abs(record["k_darcy"] / fem["k_darcy"] - 1.0) < 0.09
+    assert abs(record["k_darcy"] / fem["k_darcy"] - 1.0) < 0.05
 
 
 def test_surface_distance_of_an_image_matches_its_pixel_boundary():

@@ -22,6 +22,9 @@ def _rates(solver):
 
 def test_jit_warmup_runs():
     assert jit_warmup() > 0.0
+    assert jit_warmup(scenes=("cell",)) > 0.0
+    with pytest.raises(ValueError, match="scene kind 'box' is not allowed"):
+        jit_warmup(scenes=("box",))
 
 
 def test_ghost_velocity_fixed_and_moving_walls():

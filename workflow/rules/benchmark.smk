@@ -5,6 +5,7 @@
 rule benchmark_sph_channel:
     input:
         script=workflow.source_path("../scripts/benchmark_sph_channel.py"),
+        jit=SPH_JIT,
     output:
         "results/benchmark/sph_channel.json",
     log:
@@ -32,6 +33,7 @@ rule sph_channel_fixed_steps:
     # the paper's own settings: fixed dt (paper scheme) and a fixed number of steps
     input:
         script=workflow.source_path("../scripts/sph_channel.py"),
+        jit=SPH_JIT,
     output:
         record="results/benchmark/{flow}_{scheme}_n{resolution}_fixed_steps.json",
         profiles="results/benchmark/{flow}_{scheme}_n{resolution}_fixed_steps_profiles.csv",

@@ -6,6 +6,7 @@ CELL_SPH = config["cells"]["sph"]
 rule sph_cell:
     input:
         script=workflow.source_path("../scripts/sph_cell.py"),
+        jit=SPH_JIT,
     output:
         record="results/sph/cells/{cell}_n{resolution}.json",
         profiles="results/sph/cells/{cell}_n{resolution}_profiles.csv",
@@ -35,7 +36,7 @@ rule sph_cell:
         sph=sph_scheme(STUDY_SCHEME),
         scheme_name=STUDY_SCHEME,
         run_control=run_control_with(CELL_SPH["run_control"]),
-        average_time=CELL_SPH["average_time"],
+        averaging=averaging(CELL_SPH),
         profile_snapshots=CELL_SPH["profile_snapshots"],
         min_throat_spacings=CELL_SPH["min_throat_spacings"],
         code=SPH_CODE,
@@ -71,7 +72,7 @@ use rule sph_cell as sph_cell_smoothing with:
         ),
         scheme_name=STUDY_SCHEME,
         run_control=run_control_with(CELL_SPH["run_control"]),
-        average_time=CELL_SPH["average_time"],
+        averaging=averaging(CELL_SPH),
         profile_snapshots=CELL_SPH["profile_snapshots"],
         min_throat_spacings=CELL_SPH["min_throat_spacings"],
         code=SPH_CODE,

@@ -55,6 +55,15 @@ def run_control_with(overrides):
     return rc
 
 
+def averaging(section):
+    """The time-averaging settings of a section (cells.sph, media): the keyword arguments
+    of sphcore.porous.porous_flow."""
+    return {
+        key: section[key]
+        for key in ("average_time", "min_average_time", "average_tolerance")
+    }
+
+
 def previous_force_state(wildcards):
     """With media.warm_start, the final particles of the next smaller body force."""
     forces = sorted(config["media"]["body_forces"])

@@ -115,6 +115,7 @@ rule sph_medium:
     input:
         unpack(previous_force_state),
         script=workflow.source_path("../scripts/sph_medium.py"),
+        jit=SPH_JIT,
         geometry="results/media/{medium}/geometry.npz",
     output:
         record="results/media/{medium}/sph_b{force}.json",
@@ -139,7 +140,7 @@ rule sph_medium:
         sph=sph_scheme(STUDY_SCHEME),
         scheme_name=STUDY_SCHEME,
         run_control=run_control_with(MED["run_control"]),
-        average_time=MED["average_time"],
+        averaging=averaging(MED),
         previous_force=lambda w: max(
             [f for f in MED["body_forces"] if f < float(w.force)], default=None
         ),
@@ -154,6 +155,7 @@ rule sph_medium_resolution:
     # either way), for the random medium the same discs
     input:
         script=workflow.source_path("../scripts/sph_medium.py"),
+        jit=SPH_JIT,
         geometry=lambda w: (
             f"results/media/berea/geometry_n{w.resolution}.npz"
             if w.medium == "berea"
@@ -183,7 +185,7 @@ rule sph_medium_resolution:
         sph=sph_scheme(STUDY_SCHEME),
         scheme_name=STUDY_SCHEME,
         run_control=run_control_with(MED["run_control"]),
-        average_time=MED["average_time"],
+        averaging=averaging(MED),
         previous_force=None,
         code=SPH_CODE,
     script:

@@ -2,24 +2,34 @@
 # and on the cylinder cell.
 
 
-rule stability_channel:
+STAB = config["stability"]
+# one job per swept parameter, each on one thread: the scenes are small (20-32 particles
+# across), where two 1-thread runs side by side do more than one on two threads, and a job
+# fits beside a 1-thread FEM job; the channel's time-step sweep at 80 across is its own job
+CHANNEL_SWEEPS = list(STAB["sweeps"]) + ["viscous_check"]
+CYLINDER_SWEEPS = list(STAB["cylinder"]["sweeps"])
+
+
+rule stability_channel_sweep:
     input:
         script=workflow.source_path("../scripts/stability_channel.py"),
+        jit=SPH_JIT,
     output:
-        record="results/stability/channel.json",
-        table="results/stability/channel.csv",
+        "results/stability/channel/{parameter}.json",
     log:
-        "results/logs/stability/channel.log",
+        "results/logs/stability/channel/{parameter}.log",
     benchmark:
-        "results/benchmarks/stability/channel.tsv"
+        "results/benchmarks/stability/channel/{parameter}.tsv"
+    wildcard_constraints:
+        parameter="|".join(CHANNEL_SWEEPS),
     conda:
         "../envs/study.yaml"
-    threads: 2
+    threads: 1
     resources:
         mem_mb=1000,
-        runtime=30,
+        runtime=15,
     params:
-        stability={k: v for k, v in config["stability"].items() if k != "cylinder"},
+        stability={k: v for k, v in STAB.items() if k != "cylinder"},
         fluid=config["fluid"],
         sph=sph_scheme(STUDY_SCHEME, "channel"),
         width=VAL["width"],
@@ -27,6 +37,25 @@ rule stability_channel:
         code=sph_code("stability.py"),
     script:
         "../scripts/stability_channel.py"
+
+
+rule stability_channel:
+    input:
+        script=workflow.source_path("../scripts/stability_collect.py"),
+        sweeps=expand(
+            "results/stability/channel/{parameter}.json", parameter=CHANNEL_SWEEPS
+        ),
+    output:
+        record="results/stability/channel.json",
+        table="results/stability/channel.csv",
+    log:
+        "results/logs/stability/channel.log",
+    conda:
+        "../envs/study.yaml"
+    params:
+        settings={k: v for k, v in STAB.items() if k != "cylinder"},
+    script:
+        "../scripts/stability_collect.py"
 
 
 rule stability_figure:
@@ -48,26 +77,28 @@ rule stability_figure:
         "../scripts/stability_figure.py"
 
 
-rule stability_cell:
+rule stability_cell_sweep:
     input:
         script=workflow.source_path("../scripts/stability_cell.py"),
+        jit=SPH_JIT,
         fem="results/fem/cylinder/fem.json",
     output:
-        record="results/stability/cylinder.json",
-        table="results/stability/cylinder.csv",
+        "results/stability/cylinder/{parameter}.json",
     log:
-        "results/logs/stability/cylinder.log",
+        "results/logs/stability/cylinder/{parameter}.log",
     benchmark:
-        "results/benchmarks/stability/cylinder.tsv"
+        "results/benchmarks/stability/cylinder/{parameter}.tsv"
+    wildcard_constraints:
+        parameter="|".join(CYLINDER_SWEEPS),
     conda:
         "../envs/study.yaml"
-    threads: 2
+    threads: 1
     resources:
         mem_mb=1000,
-        runtime=30,
+        runtime=15,
     params:
-        stability=config["stability"]["cylinder"],
-        seed=config["stability"]["seed"],
+        stability=STAB["cylinder"],
+        seed=STAB["seed"],
         geometry={
             "size": config["cells"]["size"],
             "cylinder": config["cells"]["cylinder"],
@@ -79,6 +110,26 @@ rule stability_cell:
         code=sph_code("stability.py"),
     script:
         "../scripts/stability_cell.py"
+
+
+rule stability_cell:
+    input:
+        script=workflow.source_path("../scripts/stability_collect.py"),
+        fem="results/fem/cylinder/fem.json",
+        sweeps=expand(
+            "results/stability/cylinder/{parameter}.json", parameter=CYLINDER_SWEEPS
+        ),
+    output:
+        record="results/stability/cylinder.json",
+        table="results/stability/cylinder.csv",
+    log:
+        "results/logs/stability/cylinder.log",
+    conda:
+        "../envs/study.yaml"
+    params:
+        settings=STAB["cylinder"],
+    script:
+        "../scripts/stability_collect.py"
 
 
 rule stability_cell_figure:

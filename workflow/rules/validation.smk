@@ -6,6 +6,7 @@ VAL = config["validation"]
 rule sph_channel:
     input:
         script=workflow.source_path("../scripts/sph_channel.py"),
+        jit=SPH_JIT,
     output:
         record="results/validation/{flow}_{scheme}_n{resolution}.json",
         profiles="results/validation/{flow}_{scheme}_n{resolution}_profiles.csv",

@@ -38,8 +38,10 @@ for rec_path, prof_path, lat_path in zip(smk.input.sph, smk.input.sph_profiles,
                  "k_fem_lattice": lattice["k_darcy"], "k_rel_diff_lattice": k_diff_lattice,
                  "lattice_porosity": lattice["porosity"],
                  "profile_l2_mid": errors["mid"], "profile_l2_outlet": errors["outlet"],
-                 "scatter": sph["scatter"], "steps": sph["steps"], "wall_s": sph["wall_s"],
-                 "particles": sph["particles"], "steady_time": sph["steady_time"]})
+                 "scatter": sph["scatter"], "standard_error": sph["standard_error"],
+                 "average_time": sph["average_time"], "steps": sph["steps"],
+                 "wall_s": sph["wall_s"], "particles": sph["particles"],
+                 "steady_time": sph["steady_time"]})
     log.info("%s n = %d: k %.6g vs FEM %.6g m^2 (%+.3f%%; vs FEM on the lattice staircase "
              "%.6g m^2: %+.3f%%), profile L2 mid %.3f%%, outlet %.3f%%, %.1f s", fem["cell"],
              sph["resolution"], sph["k_darcy"], fem["fem"]["k_darcy"], 100 * k_diff,
@@ -47,7 +49,7 @@ for rec_path, prof_path, lat_path in zip(smk.input.sph, smk.input.sph_profiles,
              100 * errors["outlet"], sph["wall_s"])
 chosen = by_resolution[smk.params.resolution]
 sph_keys = ("resolution", "u_superficial", "u_intrinsic", "k_darcy", "steps", "wall_s", "dt",
-            "scatter", "steady_time", "particles", "sound_speed", "max_density_deviation",
+            "scatter", "standard_error", "average_time", "steady_time", "particles", "sound_speed", "max_density_deviation",
             "particle_steps_per_s", "compile_s", "threads", "scheme_name")
 record = {
     "cell": fem["cell"], "porosity": fem["porosity"], "body_force": fem["body_force"],

@@ -44,6 +44,8 @@ record = {
             "r2_intrinsic": r2_i, "k_darcy": k_sph, "k_eq11": nu * slope_i,
             "k_per_force": [nu * u / f for u, f in zip(u_s, b)],
             "scatter": [r["scatter"] for r in runs],
+            "standard_error": [r["standard_error"] for r in runs],
+            "average_time": [r["average_time"] for r in runs],
             "steps": [r["steps"] for r in runs],
             "wall_s": float(sum(r["wall_s"] for r in runs)),
             "lattice_porosity": runs[0]["lattice_porosity"]},
@@ -62,8 +64,9 @@ record = {
 record["resolution_check"] = [
     {"resolution": r["resolution"], "body_force": r["body_force"], "k_darcy": r["k_darcy"],
      "k_rel_diff": (r["k_darcy"] - fem["k_darcy"]) / fem["k_darcy"],
-     "steady_time": r["steady_time"], "scatter": r["scatter"], "steps": r["steps"],
-     "wall_s": r["wall_s"]}
+     "steady_time": r["steady_time"], "scatter": r["scatter"],
+     "standard_error": r["standard_error"], "average_time": r["average_time"],
+     "steps": r["steps"], "wall_s": r["wall_s"]}
     for r in sorted((io.read_json(p) for p in smk.input.finer), key=lambda r: r["resolution"])]
 for c in record["resolution_check"]:
     log.info("%s at %d across, b = %g: k = %.5g m^2 (%+.2f%% against FEM)", geometry["medium"],

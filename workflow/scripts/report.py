@@ -137,9 +137,10 @@ if cells and all("sph" in c for c in cells.values()):
             rows.append([name, r["resolution"], r["particles"], num(r["k_sph"], 6),
                          num(r["k_fem"], 6), f"{100 * r['k_rel_diff']:+.2f}%",
                          num(r["k_fem_lattice"], 6), f"{100 * r['k_rel_diff_lattice']:+.2f}%",
-                         f"{100 * r['scatter']:.2f}%", f"{100 * r['profile_l2_mid']:.2f}%",
+                         f"{100 * r['scatter']:.2f}%", f"{100 * r['standard_error']:.3f}%",
+                         f"{100 * r['profile_l2_mid']:.2f}%",
                          f"{100 * r['profile_l2_outlet']:.2f}%", f"{r['steady_time']:.2f}",
-                         r["steps"], f"{r['wall_s']:.1f}"])
+                         f"{r['average_time']:.2f}", r["steps"], f"{r['wall_s']:.1f}"])
     scheme_name = next(iter(cells.values()))["sph"].get("scheme_name", "")
     sections.append(
         "<h2>SPH against FEM on the regular cells (paper figure 3)</h2><p>SPH scheme "
@@ -149,15 +150,16 @@ if cells and all("sph" in c for c in cells.values()):
         "run goes to steady state and is then averaged; k = nu U / b with U the superficial "
         "velocity. Profile differences are ||u_SPH - u_FEM||_2 / ||u_FEM||_2 over the "
         "line's points. Scatter: the relative standard deviation of the mean velocity over "
-        "the averaging time. FEM on the lattice staircase: the same solver on the solid as "
+        "the averaging time; standard error: that of its time average (the averaging stops "
+        "once it is below cells.sph.average_tolerance, or at cells.sph.average_time). FEM on the lattice staircase: the same solver on the solid as "
         "the SPH lattice sees it (its points inside the obstacle, as pixels); the "
         "difference to it is the error of the SPH scheme without the staircase error of "
         "the particle geometry (zero for the square, whose sides lie between lattice rows)."
         "</p>"
         + table(["cell", "across", "fluid particles", "k SPH [m^2]", "k FEM [m^2]",
                  "k difference", "k FEM, lattice staircase [m^2]", "difference to it",
-                 "scatter", "L2 x = L/2", "L2 x = L", "steady at [s]",
-                 "steps", "wall [s]"], rows)
+                 "scatter", "standard error of k", "L2 x = L/2", "L2 x = L",
+                 "steady at [s]", "averaged for [s]", "steps", "wall [s]"], rows)
         + smoothing_table(cells)
         + "".join(figure(figures[n], c) for n, c in
                   (("cells_profiles", "SPH vs FEM u_x(y) (paper figure 3)"),

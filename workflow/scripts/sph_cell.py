@@ -28,7 +28,7 @@ except media.MediumError as err:
 log.info("%s: narrowest gap %.1f lattice spacings at %d across", cell.name, throat,
          resolution)
 scheme = Scheme.from_config(p.fluid, p.sph)
-compile_s = jit_warmup(scheme)
+compile_s = jit_warmup(scheme, scenes=("cell",))
 log.info("JIT compile / cache load: %.2f s; %d threads", compile_s, threads)
 scene = porous_cell(cell, resolution, p.body_force, scheme.viscosity,
                     scheme.smoothing_length_ratio)
@@ -38,8 +38,9 @@ log.info("%s: %d fluid + %d solid particles (%d deep solid dropped), lattice por
          cell.porosity)
 try:
     record, profiles, final, history = porous_flow(
-        scene, cell, scheme, Control.from_config(p.run_control), p.average_time,
-        p.profile_points, p.profile_snapshots, log=log)
+        scene, cell, scheme, Control.from_config(p.run_control),
+        profile_points=p.profile_points, profile_snapshots=p.profile_snapshots, log=log,
+        **p.averaging)
 except (SimulationDiverged, NotSteady) as err:
     log.error("%s", err)
     sys.exit(1)

@@ -14,7 +14,7 @@ threads = jobs.set_threads(smk.threads)
 p = smk.params
 flow, scheme, resolution = smk.wildcards.flow, smk.wildcards.scheme, int(smk.wildcards.resolution)
 
-compile_s = jit_warmup(Scheme.from_config(p.fluid, p.sph))
+compile_s = jit_warmup(Scheme.from_config(p.fluid, p.sph), scenes=("channel",))
 log.info("JIT compile / cache load: %.2f s; %d threads", compile_s, threads)
 try:
     record, profiles, history = run_channel(flow, resolution, p.width, p.fluid, p.sph,

@@ -18,7 +18,7 @@ cell = media.load_medium(smk.input.geometry)
 body_force = float(smk.wildcards.force)
 
 scheme = Scheme.from_config(p.fluid, p.sph)
-compile_s = jit_warmup(scheme)
+compile_s = jit_warmup(scheme, scenes=("cell",))
 log.info("JIT compile / cache load: %.2f s; %d threads", compile_s, threads)
 scene = porous_cell(cell, p.resolution, body_force, scheme.viscosity,
                     scheme.smoothing_length_ratio)
@@ -35,7 +35,8 @@ log.info("%s at b = %g N/kg: %d fluid + %d solid particles, lattice porosity %.5
 try:
     record, _, final, history = porous_flow(scene, cell, scheme,
                                             Control.from_config(p.run_control),
-                                            p.average_time, 3, profile_snapshots=1, log=log)
+                                            profile_points=3, profile_snapshots=1, log=log,
+                                            **p.averaging)
 except (SimulationDiverged, NotSteady) as err:
     log.error("%s", err)
     sys.exit(1)

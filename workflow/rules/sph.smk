@@ -1,0 +1,36 @@
+# Numba compilation of the SPH kernels, once, before any SPH job: the kernels are cached
+# on disk (njit cache=True, next to the sources), so every later job only loads them, and
+# this job's benchmark file is the study's JIT compile time, apart from every run time.
+
+
+rule sph_jit:
+    input:
+        script=workflow.source_path("../scripts/sph_jit.py"),
+    output:
+        "results/sph/jit.json",
+    log:
+        "results/logs/sph/jit.log",
+    benchmark:
+        "results/benchmarks/sph/jit.tsv"
+    conda:
+        "../envs/study.yaml"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    params:
+        # the variants the study's jobs run: every scheme in the channels (validation), the
+        # study scheme in the cells and media (the stability sweeps' switched terms compile
+        # in their own jobs)
+        schemes=[
+            (f"{name}_channel", sph_scheme(name, "channel"), "channel")
+            for name in SCHEMES
+        ]
+        + [(f"{STUDY_SCHEME}_cell", sph_scheme(STUDY_SCHEME), "cell")],
+        fluid=config["fluid"],
+        code=SPH_CORE,
+    script:
+        "../scripts/sph_jit.py"
+
+
+SPH_JIT = "results/sph/jit.json"
