@@ -185,7 +185,8 @@ cells:
     # averaged 0.2 s: five of the six 64- and 128-across runs stop at 0.10-0.14 s with means
     # within 0.021% of the 0.2 s ones; the 32-across ones (scatter 0.13-0.22%) keep
     # 0.14-0.2 s. A 0.05 s minimum was too short to see the slow part of the noise (means
-    # off by up to 0.31%)
+    # off by up to 0.31%). In the study of 5182b66 five of the nine runs stopped early
+    # (0.10-0.19 s), moving k by at most 0.03 points against 0.2 s of averaging
     run_control: {steady_tolerance: 3.0e-3, max_time: 2.0}
     average_time: 0.2            # [s], longest averaging after steady state
     min_average_time: 0.1        # [s]
@@ -327,7 +328,9 @@ media:
   # averaging as in cells.sph; the media's scatter (0.12-0.56%) is larger and their
   # differences from FEM too (1.6-6.5%): replayed on the a728215 histories (all 0.3 s), the
   # random medium at 128 across stops at 0.10 s (mean within 0.049%), the Berea model keeps
-  # 0.3 s, and three of the eight 64-across runs stop at 0.10-0.25 s (within 0.086%)
+  # 0.3 s, and three of the eight 64-across runs stop at 0.10-0.25 s (within 0.086%). In
+  # the study of 5182b66 the Berea model at 128 stopped at 0.10 s, the random medium kept
+  # 0.3 s, two 64-across runs stopped at 0.14 / 0.18 s (k moved +0.23 / +0.12%)
   average_time: 0.3              # [s], longest averaging after steady state
   min_average_time: 0.1          # [s]
   average_tolerance: 1.0e-3      # relative standard error of the mean; 0: always average_time
