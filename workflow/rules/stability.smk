@@ -29,7 +29,15 @@ rule stability_channel_sweep:
         mem_mb=1000,
         runtime=15,
     params:
-        stability={k: v for k, v in STAB.items() if k != "cylinder"},
+        # only what this sweep runs: editing another sweep's values reruns that one alone
+        stability={
+            k: STAB[k] for k in ("resolution", "end_time", "error_bound", "seed")
+        },
+        values=lambda w: (
+            STAB[w.parameter]
+            if w.parameter == "viscous_check"
+            else STAB["sweeps"][w.parameter]
+        ),
         fluid=config["fluid"],
         sph=sph_scheme(STUDY_SCHEME, "channel"),
         width=VAL["width"],
@@ -97,7 +105,8 @@ rule stability_cell_sweep:
         mem_mb=1000,
         runtime=15,
     params:
-        stability=STAB["cylinder"],
+        stability={k: v for k, v in STAB["cylinder"].items() if k != "sweeps"},
+        values=lambda w: STAB["cylinder"]["sweeps"][w.parameter],
         seed=STAB["seed"],
         geometry={
             "size": config["cells"]["size"],

@@ -19,7 +19,7 @@ cell = regular_cell({"cells": p.geometry}, "cylinder")
 compile_s = jit_warmup(Scheme.from_config(p.fluid, p.sph), scenes=("cell",))
 log.info("JIT compile / cache load: %.2f s; %d threads", compile_s, threads)
 entries = []
-for value in st["sweeps"][parameter]:
+for value in p.values:
     e = run_cell_case(parameter, value, cell, st["resolution"], p.fluid, p.sph,
                       p.body_force, st["end_time"], fem["fem"]["k_darcy"],
                       fem["reynolds"], st["error_bound"], p.seed)

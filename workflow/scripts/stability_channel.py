@@ -19,7 +19,7 @@ entries = []
 if parameter == "viscous_check":
     # the time-step sweep once more where the viscous limit sets dt (the finer channel), so
     # that the Fourier number rises while the Courant number stays low
-    vc = st["viscous_check"]
+    vc = p.values
     for value in vc["time_step_factor"]:
         e = run_case("time_step_factor", value, vc["resolution"], p.width, p.fluid, p.sph,
                      vc["end_time"], st["error_bound"], st["seed"], p.body_force,
@@ -27,7 +27,7 @@ if parameter == "viscous_check":
         entries.append(e)
         log.info("viscous check, %d across: %s", vc["resolution"], describe(e, "L2 error"))
 else:
-    for value in st["sweeps"][parameter]:
+    for value in p.values:
         e = run_case(parameter, value, st["resolution"], p.width, p.fluid, p.sph,
                      st["end_time"], st["error_bound"], st["seed"], p.body_force)
         entries.append(e)
