@@ -73,6 +73,23 @@ def _fem(config, geometry):
     return measures["k_darcy"], profiles(sol, geometry, 51)
 
 
+def _cell_against_fem(config, name, resolution, average_time, profile_snapshots):
+    """SPH on a regular cell to steady state and averaged, against femref: (k_SPH / k_FEM -
+    1, {line: relative L2 of u_x(y)}, record, scene, scheme, final state, history)."""
+    geometry = CELLS[name]()
+    k_fem, fem_profiles = _fem(config, geometry)
+    scheme = _scheme(config)
+    scene = porous_cell(geometry, resolution, 0.2, scheme.viscosity,
+                        scheme.smoothing_length_ratio)
+    control = Control(stop="steady", steady_tolerance=3e-3, max_time=1.0, sample_interval=0.01)
+    record, profiles, final, history = porous_flow(scene, geometry, scheme, control,
+                                                   average_time, 51,
+                                                   profile_snapshots=profile_snapshots)
+    errors = {line: np.linalg.norm(profiles[line] - fem_profiles[line])
+              / np.linalg.norm(fem_profiles[line]) for line in ("mid", "outlet")}
+    return record["k_darcy"] / k_fem - 1.0, errors, record, scene, scheme, final, history
+
+
 # the fast check of the 32/64/128 study (results/cells/*.json), at 24 across. Measured with
 # the study scheme (quadratic no-slip, no artificial stress): square k +4.71%, profile L2
 # 6.09% (x = L/2) and 2.92% (x = L), scatter 1.8e-3; cylinder k -0.41%, 8.25% and 1.13%,
@@ -87,24 +104,18 @@ SCATTER_BOUND = 7.5e-3
 
 @pytest.mark.parametrize("name", ["square", "cylinder"])
 def test_coarse_cell_permeability_and_profiles_close_to_fem(config, name):
-    geometry = CELLS[name]()
-    k_fem, fem_profiles = _fem(config, geometry)
-    scheme = _scheme(config)
-    scene = porous_cell(geometry, 24, 0.2, scheme.viscosity, scheme.smoothing_length_ratio)
-    control = Control(stop="steady", steady_tolerance=3e-3, max_time=1.0, sample_interval=0.01)
-    record, profiles, final, history = porous_flow(scene, geometry, scheme, control, 0.1, 51,
-                                                   profile_snapshots=2)
+    k_error, errors, record, scene, scheme, final, history = _cell_against_fem(
+        config, name, 24, 0.1, 2)
     (k_lo, k_hi), bound = BOUNDS[name]
-    assert k_lo < record["k_darcy"] / k_fem - 1.0 < k_hi
+    assert k_lo < k_error < k_hi
     for line in ("mid", "outlet"):
-        ref = fem_profiles[line]
-        assert np.linalg.norm(profiles[line] - ref) / np.linalg.norm(ref) < bound[line]
+        assert errors[line] < bound[line]
     assert record["u_superficial"] == pytest.approx(
         scene.extra["lattice_porosity"] * record["u_intrinsic"], rel=1e-12)
     assert record["scatter"] < SCATTER_BOUND
     assert record["max_density_deviation"] < scheme.max_density_deviation
     # every fluid particle stayed out of the solid (the guard would have stopped the run)
-    assert not geometry.solid_mask(final.positions[:, 0], final.positions[:, 1]).any()
+    assert not CELLS[name]().solid_mask(final.positions[:, 0], final.positions[:, 1]).any()
     assert len(history["time"]) == len(history["mean_u"]) > 10
 
 
@@ -193,17 +204,9 @@ def test_warm_start_reaches_the_cold_steady_state(config):
 @pytest.mark.parametrize("name", ["square", "cylinder"])
 def test_cells_at_64_within_the_three_percent_target(config, name):
     # issue 5's target at the paper's resolution: k and both profiles within 3% of FEM
-    geometry = CELLS[name]()
-    k_fem, fem_profiles = _fem(config, geometry)
-    scheme = _scheme(config)
-    scene = porous_cell(geometry, 64, 0.2, scheme.viscosity, scheme.smoothing_length_ratio)
-    control = Control(stop="steady", steady_tolerance=3e-3, max_time=1.0, sample_interval=0.01)
-    record, profiles, _, _ = porous_flow(scene, geometry, scheme, control, 0.2, 51,
-                                         profile_snapshots=5)
-    assert abs(record["k_darcy"] / k_fem - 1.0) < 0.03
-    for line in ("mid", "outlet"):
-        ref = fem_profiles[line]
-        assert np.linalg.norm(profiles[line] - ref) / np.linalg.norm(ref) < 0.03
+    k_error, errors = _cell_against_fem(config, name, 64, 0.2, 5)[:2]
+    assert abs(k_error) < 0.03
+    assert errors["mid"] < 0.03 and errors["outlet"] < 0.03
 
 
 @pytest.mark.slow
