@@ -145,8 +145,9 @@ if cells and all("sph" in c for c in cells.values()):
     sections.append(
         "<h2>SPH against FEM on the regular cells (paper figure 3)</h2><p>SPH scheme "
         f"<code>{html.escape(scheme_name)}</code>: summation density, transport velocity "
-        "(Adami et al. 2013), solid skeleton particles with the no-slip extrapolated through "
-        "zero at the true surface (sph.no_slip). Each "
+        "(Adami et al. 2013), solid skeleton particles with the no-slip extrapolated from "
+        "the fluid through zero at the true surface (sph.no_slip; mode quadratic: a "
+        "parabola in the wall distance, exact for a parabolic profile). Each "
         "run goes to steady state and is then averaged; k = nu U / b with U the superficial "
         "velocity. Profile differences are ||u_SPH - u_FEM||_2 / ||u_FEM||_2 over the "
         "line's points. Scatter: the relative standard deviation of the mean velocity over "
