@@ -65,6 +65,13 @@ def test_summary_follows_the_contract(study):
     assert any(lbl.startswith("media") for lbl in labels)
     for d in region["defaults"]:
         assert set(d["numbers"]) == set(region["region"])
+    # the one JIT compile, apart from the runs; the cells' averaging and its precision
+    assert s["sph_jit"]["compile_s"] > 0.0 and set(s["sph_jit"]["per_scheme_s"])
+    for cell in ("square", "cylinder"):
+        for run in s["cells"][cell]["resolutions"]:
+            assert 0.0 < run["average_time"] and run["standard_error"] >= 0.0
+    # the stability sweeps, one job each, collected in the configured order
+    assert [e["parameter"] for e in s["stability"]][:1] == ["time_step_factor"]
 
 
 def test_report_is_self_contained_and_shows_the_summary_numbers(study):

@@ -25,6 +25,7 @@ rule summary:
         stability="results/stability/channel.json",
         stability_cylinder="results/stability/cylinder.json",
         stability_region="results/stability/region.json",
+        sph_jit=SPH_JIT,
     output:
         "results/summary.json",
     log:

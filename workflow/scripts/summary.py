@@ -42,6 +42,8 @@ summary = {
     "fem_checks": {"channel": io.read_json(smk.input.fem_channel),
                    "square_array": io.read_json(smk.input.fem_square_array)},
     "sph_speed": io.read_json(smk.input.sph_benchmark),
+    # the study's one JIT compile (rule sph_jit); the jobs' compile_s is their cache load
+    "sph_jit": io.read_json(smk.input.sph_jit),
     "stability": [{k: e[k] for k in ("case", "parameter", "value", "stable", "reason", "steps",
                                      "max_density_deviation", "error") if k in e}
                   for path in (smk.input.stability, smk.input.stability_cylinder)
