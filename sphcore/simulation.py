@@ -428,6 +428,10 @@ class Solver:
         known well enough, :func:`sphcore.porous.porous_flow`).
         """
         ctl, n = self.control, self.scene.n_fluid
+        if until is not None and ctl.stop == "steady":
+            raise ValueError("Solver.run: until is not allowed with stop = 'steady' (the "
+                             "steady test decides when that run ends); allowed: stop = "
+                             "'time' or 'steps'")
         state = self.state
         pos, vel, rho = state[0], state[1], state[2]
         integrator.rebuild_neighbours(pos, state[11], n, self.n_total, self.geometry, self.grid)
@@ -487,7 +491,7 @@ class Solver:
             if ctl.stop == "steady" and steady_now and step >= max(out_steps, default=0):
                 steady, steady_time = True, t
                 break
-            if until is not None and ctl.stop != "steady" and until(history):
+            if until is not None and until(history):
                 break
         wall = time.perf_counter() - start
         if ctl.stop == "steady" and not steady:

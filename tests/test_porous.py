@@ -155,6 +155,9 @@ def test_averaging_stops_once_the_mean_is_known_well_enough(config):
     assert records[0.5][1] == 2 and records[0.5][0]["standard_error"] <= 0.5
     assert records[1e-9][0]["average_time"] == pytest.approx(0.08)
     assert records[1e-9][1] == 4 and records[1e-9][0]["standard_error"] > 1e-9
+    with pytest.raises(ValueError, match="until is not allowed with stop = 'steady'"):
+        Solver(porous_cell(geometry, 16, 0.2, scheme.viscosity, 1.1), scheme,
+               control).run(until=lambda history: True)
     with pytest.raises(ValueError, match="min_average_time = 0.1 s is not allowed"):
         porous_flow(porous_cell(geometry, 16, 0.2, scheme.viscosity, 1.1), geometry, scheme,
                     control, 0.05, 3, average_tolerance=1e-3, min_average_time=0.1)
