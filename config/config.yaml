@@ -187,7 +187,13 @@ cells:
     # 0.14-0.2 s. A 0.05 s minimum was too short to see the slow part of the noise (means
     # off by up to 0.31%). In the study of 5182b66 five of the nine runs stopped early
     # (0.10-0.19 s), moving k by at most 0.03 points against 0.2 s of averaging
-    run_control: {steady_tolerance: 3.0e-3, max_time: 2.0}
+    # a 10-sample window (0.1 s): the cells' slowest mode decays by e in ~0.027 s (mean
+    # velocity 20% / 3.5% / 0.5% short of steady at 0.05 / 0.10 / 0.15 s from rest), so 0.1 s
+    # spans ~3.7 of its decay times, enough to fit it; the channels' mode (0.1 s) needs 20.
+    # Measured against the 20-sample window (same code, cold starts): steady at 0.18-0.20 s
+    # instead of 0.22 at 32 / 64 across, 0.19 at 128 (cylinder), k within 0.12% (the runs'
+    # standard errors are 0.03-0.25%)
+    run_control: {steady_tolerance: 3.0e-3, max_time: 2.0, steady_window: 10}
     average_time: 0.2            # [s], longest averaging after steady state
     min_average_time: 0.1        # [s]
     average_tolerance: 3.0e-4    # relative standard error of the mean; 0: always average_time
@@ -323,8 +329,11 @@ media:
     min_gap_spacings: 4.0        # narrowest gap between discs, in lattice spacings
   # the mean velocity of the media scatters by 0.3-0.5% (particles rearranging in 5-9 dx
   # throats), so the steady test cannot go below ~1%; the averaging that follows it is what
-  # the reported velocities are
-  run_control: {steady_tolerance: 1.0e-2, max_time: 2.0}
+  # the reported velocities are. The media relax in 0.02-0.03 s (pore-scale modes), so the
+  # 20-sample window alone made them wait to 0.22 s; with 10 samples (measured, cold
+  # starts, same code): steady at 0.12-0.19 s at 64 across, 0.14 / 0.16 s at 128 (Berea /
+  # random: 25 / 23% fewer steps), k within 0.13% of the 20-sample runs
+  run_control: {steady_tolerance: 1.0e-2, max_time: 2.0, steady_window: 10}
   # averaging as in cells.sph; the media's scatter (0.12-0.56%) is larger and their
   # differences from FEM too (1.6-6.5%): replayed on the a728215 histories (all 0.3 s), the
   # random medium at 128 across stops at 0.10 s (mean within 0.049%), the Berea model keeps

@@ -125,7 +125,8 @@ properties:
       sample_interval: {$ref: "#/$defs/positive"}
       steady_tolerance: {$ref: "#/$defs/fraction"}
       steady_consecutive: {type: integer, minimum: 1}
-      steady_window: {type: integer, minimum: 1}
+      # the relaxation fit has three parameters (sphcore.simulation.SteadyDetector)
+      steady_window: {type: integer, minimum: 4}
       progress_interval: {$ref: "#/$defs/positive"}
   schemes:
     type: object
@@ -222,7 +223,7 @@ properties:
             properties:
               steady_tolerance: {$ref: "#/$defs/fraction"}
               max_time: {$ref: "#/$defs/positive"}
-              steady_window: {type: integer, minimum: 1}
+              steady_window: {type: integer, minimum: 4}
               sample_interval: {$ref: "#/$defs/positive"}
           average_time: {$ref: "#/$defs/positive"}
           min_average_time: {$ref: "#/$defs/positive"}
@@ -423,7 +424,7 @@ properties:
         properties:
           steady_tolerance: {$ref: "#/$defs/fraction"}
           max_time: {$ref: "#/$defs/positive"}
-          steady_window: {type: integer, minimum: 1}
+          steady_window: {type: integer, minimum: 4}
           sample_interval: {$ref: "#/$defs/positive"}
       average_time: {$ref: "#/$defs/positive"}
       min_average_time: {$ref: "#/$defs/positive"}

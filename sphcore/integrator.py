@@ -188,7 +188,7 @@ def compute_rates(state, n, n_total, physics, geometry, grid):
     else:
         equation_of_state(rho, prs, n, rest_density, p0, gamma, eps1, p_background)
     if n_total > n:
-        fluid_surface_distances(pos, n, surface)
+        fluid_surface_distances(pos, n, surface, side_count)
         solid_boundary_values(pos, vel, rho, prs, n, n_total, h, body_x, body_y, rest_density,
                               p0, gamma, eps1, p_background, lx, ly, periodic_x, periodic_y,
                               nbr, nbr_count, surface)
@@ -241,7 +241,7 @@ def advance(n_steps, dt, state, n, n_total, physics, geometry, grid, skin, guard
                               mirror_walls, nbr, nbr_count, side, side_image, side_count,
                               scratch, rest_density, p0, gamma, eps1, p_background)
         if n_total > n:
-            fluid_surface_distances(pos, n, surface)
+            fluid_surface_distances(pos, n, surface, side_count)
             solid_boundary_values(pos, vel_pred, rho_pred, prs, n, n_total, h, body_x, body_y,
                                   rest_density, p0, gamma, eps1, p_background, lx, ly,
                                   periodic_x, periodic_y, nbr, nbr_count, surface)

@@ -348,21 +348,27 @@ def surface_distances(points, distance, spacing):
 
 
 @njit(cache=True, parallel=True, fastmath=True)
-def _fluid_distances(pos, n_fluid, distance, spacing, min_distance, out):
+def _fluid_distances(pos, n_fluid, distance, spacing, min_distance, side_count, out):
     for f in prange(n_fluid):
-        out[f] = max(surface_distance_at(pos[f, 0], pos[f, 1], distance, spacing),
-                     min_distance)
+        if side_count[f] > 0:
+            out[f] = max(surface_distance_at(pos[f, 0], pos[f, 1], distance, spacing),
+                         min_distance)
 
 
 @njit(cache=True)
-def fluid_surface_distances(pos, n_fluid, surface):
-    """Fill surface[5][f] = max(d(x_f), min_distance) [m] for the first n_fluid particles,
-    once per step, for the distance-aware no-slip (see :func:`solid_boundary_values`);
-    nothing when surface is None (Adami's no-slip, or no solid). (The prange loop is a
-    function of its own: inside an ``is not None`` branch, Numba 0.68 compiled it to a loop
-    that wrote nothing.)"""
+def fluid_surface_distances(pos, n_fluid, surface, side_count):
+    """Fill surface[5][f] = max(d(x_f), min_distance) [m], once per step, for the fluid
+    particles f < n_fluid that have a solid neighbour in their list (side_count[f] > 0: in a
+    periodic cell the side lists hold solid particles only), for the distance-aware no-slip
+    (see :func:`solid_boundary_values`), which reads it at the fluid neighbours of solid
+    particles only: the rest of the fluid (94% of it in the cylinder cell at 128 across)
+    would cost a raster lookup per particle for nothing (0.084 -> 0.010 ms of a 2.9 ms
+    step there). Nothing when surface is None
+    (Adami's no-slip, or no solid). (The prange loop is a function of its own: inside an
+    ``is not None`` branch, Numba 0.68 compiled it to a loop that wrote nothing.)"""
     if surface is not None:
-        _fluid_distances(pos, n_fluid, surface[0], surface[1], surface[3], surface[5])
+        _fluid_distances(pos, n_fluid, surface[0], surface[1], surface[3], side_count,
+                         surface[5])
 
 
 @njit(cache=True, parallel=True, fastmath=True)

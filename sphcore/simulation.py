@@ -219,8 +219,14 @@ class SteadyDetector:
     signal (e.g. disordered particles in a porous cell) cannot pass for a steady one.
     """
 
+    # the fit has three parameters (u_inf, A, lam): fewer samples than this leave none over
+    MIN_WINDOW = 4
+
     def __init__(self, tolerance, consecutive, window=20):
-        self.tolerance, self.consecutive, self.window = tolerance, consecutive, window
+        if int(window) != window or window < self.MIN_WINDOW:
+            raise ValueError(f"run_control.steady_window = {window} is not allowed; allowed: an "
+                             f"integer >= {self.MIN_WINDOW} (samples in the relaxation fit)")
+        self.tolerance, self.consecutive, self.window = tolerance, consecutive, int(window)
         self.times, self.samples, self.remaining = [], [], []
         self.rate = math.nan
         self._streak = 0

@@ -38,6 +38,13 @@ def test_wrong_type_named(config):
     assert "sph.xsph.enabled = 'yes'" in msg and "boolean" in msg
 
 
+def test_steady_window_below_the_fit_named(config):
+    # the relaxation fit has three parameters: a window of fewer than four samples is refused
+    msg = _bad(config, lambda c: c["cells"]["sph"]["run_control"].__setitem__(
+        "steady_window", 3))
+    assert "cells.sph.run_control.steady_window = 3" in msg and ">= 4" in msg
+
+
 def test_bad_scheme_override_named(config):
     msg = _bad(config, lambda c: c["schemes"]["paper"].__setitem__("viscosity_softening", 0))
     assert "schemes.paper.viscosity_softening = 0" in msg

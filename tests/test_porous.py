@@ -284,7 +284,7 @@ def _solid_values(config, scene, mode):
     integrator.rebuild_neighbours(st[0], st[11], n, solver.n_total, solver.geometry,
                                   solver.grid)
     ph, g = solver.physics, solver.geometry
-    fluid_surface_distances(st[0], n, ph[-1])
+    fluid_surface_distances(st[0], n, ph[-1], solver.grid[10])
     solid_boundary_values(st[0], st[1], st[2], st[10], n, solver.n_total, ph[1], ph[4],
                           ph[5], ph[6], ph[7], ph[8], ph[9], ph[10], g[0], g[1], g[2],
                           g[3], solver.grid[6], solver.grid[7], ph[-1])

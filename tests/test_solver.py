@@ -237,6 +237,12 @@ def test_steady_detector_rejects_drift():
     assert not any(det.add(1.0 + 0.05 * tk, tk, tk) for tk in t)
 
 
+@pytest.mark.parametrize("window", [3, 2.5])
+def test_steady_detector_refuses_a_window_the_fit_cannot_use(window):
+    with pytest.raises(ValueError, match=r"run_control.steady_window = .* allowed: an integer >= 4"):
+        SteadyDetector(1e-3, 3, window=window)
+
+
 def test_fixed_dt_must_divide_the_sample_interval(config):
     scene = scenes.poiseuille_channel(16, 1e-3, 0.02, 1e-6)
     s = _scheme(config, time_step_mode="fixed", fixed_time_step=3e-4)
