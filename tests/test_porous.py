@@ -291,6 +291,32 @@ def _solid_values(config, scene, mode):
     return st[1][n:, 0].copy()
 
 
+def test_surface_distances_are_looked_up_at_every_fluid_neighbour_of_the_solid_only(config):
+    # the no-slip reads the fluid's surface distances at the fluid neighbours of solid
+    # particles: those get the raster value, and the fluid with no solid neighbour (most of
+    # it) is skipped
+    from sphcore.physics import fluid_surface_distances, surface_distances
+
+    scene = porous_cell(cylinder_cell(0.564e-3), 32, 0.2, 1e-6, 1.1)
+    solver = Solver(scene, _scheme(config, no_slip="quadratic"),
+                    Control(stop="steps", steps=1, sample_interval=1e-3))
+    st, n = solver.state, scene.n_fluid
+    integrator.rebuild_neighbours(st[0], st[11], n, solver.n_total, solver.geometry,
+                                  solver.grid)
+    surface = solver.physics[-1]
+    surface[5][:] = np.nan
+    fluid_surface_distances(st[0], n, surface, solver.grid[10])
+    nbr, nbr_count = solver.grid[6], solver.grid[7]
+    read = np.unique(np.concatenate([nbr[w, :nbr_count[w]]
+                                     for w in range(n, solver.n_total)]))
+    assert read.size > 0 and read.max() < n
+    expected = np.maximum(surface_distances(st[0][read], surface[0], surface[1]), surface[3])
+    np.testing.assert_array_equal(surface[5][read], expected)
+    skipped = np.isnan(surface[5])
+    assert skipped.mean() > 0.5
+    assert not np.isin(np.flatnonzero(skipped), read).any()
+
+
 def test_distance_no_slip_extrapolates_a_linear_wall_profile_exactly(config):
     # u_x = a d (d: distance from the nearest face of the square) is linear in the wall
     # distance near the middle of a face; the distance-aware no-slip extrapolates it to
