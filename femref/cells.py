@@ -42,7 +42,7 @@ def solve_level(cell, sizes, mesh_cfg, fluid, body_force, order=2, navier_stokes
     measures.update(size=sizes["size"], surface_size=sizes["surface_size"],
                     h_min=mesh.h_min, h_max=mesh.h_max, triangles=mesh.n_triangles,
                     mesh_s=mesh.mesh_s, assembly_s=sol.timings["assembly_s"],
-                    solve_s=sol.timings["solve_s"])
+                    solve_s=sol.timings["solve_s"], linear_solver=sol.timings["solver"])
     measures["wall_s"] = measures["mesh_s"] + measures["assembly_s"] + measures["solve_s"]
     if navier_stokes is not None:
         t0 = time.perf_counter()

@@ -16,6 +16,7 @@ Stokes is linear in b: ``solve_stokes`` solves once for the unit problem (nu = 1
 scales, u = (b / nu) u_1 and q = b q_1, so a sweep over body forces costs no extra solve.
 """
 
+import logging
 import time
 from dataclasses import dataclass, field
 
@@ -27,6 +28,47 @@ from skfem import (Basis, BilinearForm, ElementTriP1, ElementTriP2, ElementVecto
 from skfem.helpers import dot, grad, mul
 from skfem.models.general import divergence
 from skfem.models.poisson import vector_laplace
+
+
+log = logging.getLogger(__name__)
+
+# a solve whose relative residual ||K x - f|| / ||f|| exceeds this is redone with the
+# partially pivoted factorization. Measured on the cells' ladders (659-11,555 DOFs): COLAMD
+# 7.6e-15 to 1.2e-13, the symmetric mode refined once 2.3e-15 to 2.7e-14
+RESIDUAL_TOLERANCE = 1.0e-10
+
+
+def solve_sparse(K, f):
+    """x with K x = f for the reduced (square, sparse) Stokes matrix K; returns (x, method).
+
+    The Stokes matrix is symmetric and indefinite (a zero pressure block). SuperLU in its
+    symmetric mode (a minimum-degree ordering of K + K^T, diagonal pivots) has half the fill
+    of the COLAMD ordering with partial pivoting: the Berea model's 207k-DOF raster 2.5e7
+    against 5.3e7 nonzeros in L + U, 2.0-2.6 s against 5.2-5.8 s, the same k to 9 digits.
+    Diagonal pivots are not guaranteed for an indefinite matrix (a zero or tiny pivot would
+    show as a large residual), so the solve is checked, refined once, and redone with COLAMD
+    and partial pivoting when its residual stays above RESIDUAL_TOLERANCE or the
+    factorization fails. (Partial pivoting with an MMD ordering pivots off the diagonal and
+    lost the ordering: over 300 s for the same matrix.)
+    """
+    norm_f = float(np.linalg.norm(f))
+    if norm_f == 0.0:
+        return np.zeros_like(f), "zero"
+    try:
+        lu = splu(K, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
+                  options={"SymmetricMode": True})
+        x = lu.solve(f)
+        x += lu.solve(f - K @ x)               # one step of iterative refinement
+        relative = float(np.linalg.norm(K @ x - f)) / norm_f
+        if np.isfinite(relative) and relative <= RESIDUAL_TOLERANCE:
+            return x, "symmetric"
+        reason = f"relative residual {relative:.3g}"
+    except RuntimeError as err:                # SuperLU: a zero pivot, "exactly singular"
+        reason = str(err)
+    log.warning("symmetric-mode LU refused (%s): solving with COLAMD and partial pivoting",
+                reason)
+    x = splu(K, permc_spec="COLAMD").solve(f)
+    return x, "colamd"
 
 
 @dataclass
@@ -138,6 +180,8 @@ def solve_stokes(mesh, lx, ly, viscosity, body_force, navier_stokes=False, tol_p
         prescribed[red_u[x_wall]] = wall_speed(*basis_u.doflocs[:, x_wall])
     assembly_s = time.perf_counter() - t0
 
+    methods = [None]
+
     def solve(nu, b, convection=None):
         K = bmat([[nu * A if convection is None else nu * A + convection, -B.T],
                   [-B, None]], "csc")
@@ -145,8 +189,8 @@ def solve_stokes(mesh, lx, ly, viscosity, body_force, navier_stokes=False, tol_p
         Kr = (P.T @ K @ P).tocsc()
         fr = P.T @ rhs
         x = prescribed.copy()
-        lu = splu(Kr[free][:, free], permc_spec="COLAMD")
-        x[free] = lu.solve(fr[free] - Kr[free][:, fixed] @ x[fixed])
+        x[free], methods[0] = solve_sparse(Kr[free][:, free],
+                                           fr[free] - Kr[free][:, fixed] @ x[fixed])
         full = P @ x
         residual = P.T @ (K @ full) - fr
         return full, residual
@@ -186,7 +230,8 @@ def solve_stokes(mesh, lx, ly, viscosity, body_force, navier_stokes=False, tol_p
     reaction_x = float(residual[sel].sum()) * scale_p
     return StokesSolution(mesh, basis_u, basis_p, u, p, viscosity, body_force, lx, ly,
                           dofs=int(free.size),
-                          timings={"assembly_s": assembly_s, "solve_s": solve_s},
+                          timings={"assembly_s": assembly_s, "solve_s": solve_s,
+                                   "solver": methods[0]},
                           iterations=iterations, reaction_x=reaction_x,
                           scalable=not navier_stokes and wall_speed is None)
 

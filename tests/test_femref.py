@@ -3,7 +3,8 @@ import pytest
 
 from femref.cells import cell_measures, profiles, richardson
 from femref.mesh import mesh_cell, read_msh
-from femref.stokes import (periodic_map, solve_stokes, superficial_velocity,
+import femref.stokes as stokes
+from femref.stokes import (periodic_map, solve_sparse, solve_stokes, superficial_velocity,
                            velocity_on_points)
 from porescale.geometry import (Circle, GeometryError, PeriodicCell, Rectangle, cylinder_cell,
                                 square_cell)
@@ -34,6 +35,61 @@ def test_channel_flows_are_exact(flow):
         exact = 2.5e-3 * pts[1] / L
     u = velocity_on_points(sol, pts)
     assert np.max(np.abs(u - exact)) < 1e-9 * np.max(np.abs(exact))
+
+
+def _cell_system():
+    """The reduced Stokes matrix and right-hand side of a coarse cylinder cell."""
+    cell = cylinder_cell(0.564e-3, L)
+    mesh = mesh_cell(cell, 1e-4, 2.5e-5, 1.5e-4).to_skfem()
+    captured = {}
+    original = stokes.solve_sparse
+
+    def capture(K, f):
+        captured.update(K=K, f=f)
+        return original(K, f)
+
+    stokes.solve_sparse = capture
+    try:
+        solve_stokes(mesh, L, L, NU, 0.2)
+    finally:
+        stokes.solve_sparse = original
+    return captured["K"], captured["f"]
+
+
+def test_symmetric_mode_solve_matches_the_pivoted_lu():
+    from scipy.sparse.linalg import splu
+
+    K, f = _cell_system()
+    x, method = solve_sparse(K, f)
+    assert method == "symmetric"
+    assert np.linalg.norm(K @ x - f) <= stokes.RESIDUAL_TOLERANCE * np.linalg.norm(f)
+    reference = splu(K, permc_spec="COLAMD").solve(f)
+    # the two agree to the conditioning of the saddle-point system (measured 1e-9 to 1e-7)
+    assert np.linalg.norm(x - reference) < 1e-6 * np.linalg.norm(reference)
+
+
+@pytest.mark.parametrize("failure", ["singular", "residual"])
+def test_solve_falls_back_to_the_pivoted_lu(monkeypatch, caplog, failure):
+    # a factorization that fails, or one whose solve leaves a large residual (a tiny
+    # diagonal pivot of the indefinite matrix), is replaced by COLAMD with pivoting
+    K, f = _cell_system()
+    real = stokes.splu
+
+    def symmetric_fails(A, **kwargs):
+        if kwargs.get("options", {}).get("SymmetricMode"):
+            if failure == "singular":
+                raise RuntimeError("Factor is exactly singular")
+            lu = real(A, **kwargs)
+            return type("Bad", (), {"solve": lambda self, b: 1.01 * lu.solve(b)})()
+        return real(A, **kwargs)
+
+    monkeypatch.setattr(stokes, "splu", symmetric_fails)
+    with caplog.at_level("WARNING", logger="femref.stokes"):
+        x, method = solve_sparse(K, f)
+    assert method == "colamd"
+    assert "COLAMD" in caplog.text
+    assert ("singular" if failure == "singular" else "relative residual") in caplog.text
+    assert np.linalg.norm(K @ x - f) < 1e-10 * np.linalg.norm(f)
 
 
 def test_periodic_dof_map_pairs_opposite_sides(cylinder_solution):
