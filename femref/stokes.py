@@ -48,8 +48,8 @@ def solve_sparse(K, f):
     Diagonal pivots are not guaranteed for an indefinite matrix (a zero or tiny pivot would
     show as a large residual), so the solve is checked, refined once, and redone with COLAMD
     and partial pivoting when its residual stays above RESIDUAL_TOLERANCE or the
-    factorization fails. (Partial pivoting with an MMD ordering pivots off the diagonal and
-    lost the ordering: over 300 s for the same matrix.)
+    factorization fails. (With a pivot threshold of 0.01 instead of 0 the factorization
+    pivoted off the diagonal and lost the ordering: not done in 300 s for the same matrix.)
     """
     norm_f = float(np.linalg.norm(f))
     if norm_f == 0.0:
