@@ -180,8 +180,6 @@ def solve_stokes(mesh, lx, ly, viscosity, body_force, navier_stokes=False, tol_p
         prescribed[red_u[x_wall]] = wall_speed(*basis_u.doflocs[:, x_wall])
     assembly_s = time.perf_counter() - t0
 
-    methods = [None]
-
     def solve(nu, b, convection=None):
         K = bmat([[nu * A if convection is None else nu * A + convection, -B.T],
                   [-B, None]], "csc")
@@ -189,21 +187,21 @@ def solve_stokes(mesh, lx, ly, viscosity, body_force, navier_stokes=False, tol_p
         Kr = (P.T @ K @ P).tocsc()
         fr = P.T @ rhs
         x = prescribed.copy()
-        x[free], methods[0] = solve_sparse(Kr[free][:, free],
+        x[free], method = solve_sparse(Kr[free][:, free],
                                            fr[free] - Kr[free][:, fixed] @ x[fixed])
         full = P @ x
         residual = P.T @ (K @ full) - fr
-        return full, residual
+        return full, residual, method
 
     t1 = time.perf_counter()
     iterations = 0
     scale_u = scale_p = 1.0
     if navier_stokes:
-        full, residual = solve(viscosity, body_force)
+        full, residual, method = solve(viscosity, body_force)
         for iterations in range(1, max_picard + 1):
             w = basis_u.interpolate(full[:basis_u.N])
             N = asm(_convection, basis_u, w=w)
-            new, residual = solve(viscosity, body_force, N)
+            new, residual, method = solve(viscosity, body_force, N)
             change = np.linalg.norm(new[:basis_u.N] - full[:basis_u.N]) / max(
                 np.linalg.norm(new[:basis_u.N]), 1e-300)
             full = new
@@ -213,10 +211,10 @@ def solve_stokes(mesh, lx, ly, viscosity, body_force, navier_stokes=False, tol_p
             raise RuntimeError(f"Picard iteration did not converge in {max_picard} "
                                f"iterations (last relative change {change:.3g})")
     elif wall_speed is None:
-        full, residual = solve(1.0, 1.0)   # unit problem, scaled below
+        full, residual, method = solve(1.0, 1.0)   # unit problem, scaled below
         scale_u, scale_p = body_force / viscosity, body_force
     else:
-        full, residual = solve(viscosity, body_force)
+        full, residual, method = solve(viscosity, body_force)
     solve_s = time.perf_counter() - t1
     u = full[:basis_u.N] * scale_u
     p = full[basis_u.N:] * scale_p
@@ -231,7 +229,7 @@ def solve_stokes(mesh, lx, ly, viscosity, body_force, navier_stokes=False, tol_p
     return StokesSolution(mesh, basis_u, basis_p, u, p, viscosity, body_force, lx, ly,
                           dofs=int(free.size),
                           timings={"assembly_s": assembly_s, "solve_s": solve_s,
-                                   "solver": methods[0]},
+                                   "solver": method},
                           iterations=iterations, reaction_x=reaction_x,
                           scalable=not navier_stokes and wall_speed is None)
 

@@ -136,6 +136,7 @@ def test_force_balance_and_porosity(cylinder_solution):
     m = cell_measures(sol, cell)
     assert m["force_balance_rel"] < 1e-10
     assert m["porosity_mesh"] == pytest.approx(cell.porosity, rel=1e-6)   # curved P2 edges
+    assert sol.timings["solver"] == "symmetric"      # no fallback on a regular cell
 
 
 def test_linear_scaling_with_body_force(cylinder_solution):
