@@ -158,7 +158,7 @@ def rebuild_neighbours(pos, pos_at_build, n_fluid, n, geometry, grid):
     from a fresh cell list; return the largest list length."""
     (lx, ly, periodic_x, periodic_y, wall_bottom, wall_top, u_wall_bottom, u_wall_top) = geometry
     (r_list, ncx, ncy, cell_start, cell_particles, cell_of, nbr, nbr_count, side, side_image,
-     side_count, scratch) = grid
+     side_count, scratch) = grid[:12]
     bin_particles(pos, lx, ly, ncx, ncy, cell_start, cell_particles, cell_of)
     largest = build_verlet_list(pos, n_fluid, n, lx, ly, periodic_x, periodic_y, wall_bottom,
                                 wall_top, r_list, ncx, ncy, cell_start, cell_particles,
@@ -180,11 +180,11 @@ def compute_rates(state, n, n_total, physics, geometry, grid):
      surface) = physics
     use_summation = continuity is None
     (lx, ly, periodic_x, periodic_y, wall_bottom, wall_top, u_wall_bottom, u_wall_top) = geometry
-    nbr, nbr_count, side, side_image, side_count, scratch = grid[6:]
+    nbr, nbr_count, side, side_image, side_count, scratch, pair_weights = grid[6:]
     if use_summation:
         summation_density(pos, rho, prs, n, h, mass, lx, ly, periodic_x, periodic_y,
                           mirror_walls, nbr, nbr_count, side, side_image, side_count, scratch,
-                          rest_density, p0, gamma, eps1, p_background)
+                          pair_weights, rest_density, p0, gamma, eps1, p_background)
     else:
         equation_of_state(rho, prs, n, rest_density, p0, gamma, eps1, p_background)
     if n_total > n:
@@ -219,7 +219,7 @@ def advance(n_steps, dt, state, n, n_total, physics, geometry, grid, skin, guard
      surface) = physics
     use_summation = continuity is None
     (lx, ly, periodic_x, periodic_y, wall_bottom, wall_top, u_wall_bottom, u_wall_top) = geometry
-    nbr, nbr_count, side, side_image, side_count, scratch = grid[6:]
+    nbr, nbr_count, side, side_image, side_count, scratch, pair_weights = grid[6:]
     max_nbr = min(nbr.shape[1], side.shape[1])
     check_every, max_density_deviation, max_speed = guard
     largest_dev = 0.0
@@ -239,7 +239,8 @@ def advance(n_steps, dt, state, n, n_total, physics, geometry, grid, skin, guard
             # density from the new positions replaces the predicted one (and its pressure)
             summation_density(pos, rho_pred, prs, n, h, mass, lx, ly, periodic_x, periodic_y,
                               mirror_walls, nbr, nbr_count, side, side_image, side_count,
-                              scratch, rest_density, p0, gamma, eps1, p_background)
+                              scratch, pair_weights, rest_density, p0, gamma, eps1,
+                              p_background)
         if n_total > n:
             fluid_surface_distances(pos, n, surface, side_count)
             solid_boundary_values(pos, vel_pred, rho_pred, prs, n, n_total, h, body_x, body_y,

@@ -128,6 +128,12 @@ def scatter_buffer(n_fluid):
     return np.zeros((config.NUMBA_NUM_THREADS, n_fluid, SCATTER_COLUMNS))
 
 
+def pair_weight_buffer(list_width):
+    """Per-thread row (threads, list_width) of one particle's pair values, for
+    :func:`summation_density`'s scatter after its gather loop."""
+    return np.zeros((config.NUMBA_NUM_THREADS, list_width))
+
+
 @njit(cache=True, parallel=True, fastmath=PAIR_LOOP_FASTMATH)
 def fluid_rates(
     pos, vel, rho, prs, n_targets, mass, h, nu, eta2, body_x, body_y,
@@ -491,8 +497,8 @@ def solid_boundary_values(pos, vel, rho, prs, n_fluid, n_total, h, body_x, body_
 
 @njit(cache=True, parallel=True, fastmath=True)
 def summation_density(pos, rho, prs, n, h, mass, lx, ly, periodic_x, periodic_y, mirror_walls,
-                      nbr, nbr_count, side, side_image, side_count, scratch, rest_density, p0,
-                      gamma, eps1, p_background):
+                      nbr, nbr_count, side, side_image, side_count, scratch, pair_weights,
+                      rest_density, p0, gamma, eps1, p_background):
     """rho_i = sum_j m W_ij [kg/m^3] over all neighbours (fluid, solid and wall images) and
     the particle itself, for the first n particles, and prs[i] = :func:`pressure_terms` of
     the new density (in the pass that reduces the threads' sums: it needs nothing else).
@@ -501,6 +507,14 @@ def summation_density(pos, rho, prs, n, h, mass, lx, ly, periodic_x, periodic_y,
     :func:`fluid_rates`). Depends on positions only, so it cannot drift; the skeleton
     particles and the mirror images complete the kernel support at solid surfaces and
     walls. mirror_walls is None in a scene without walls (see :func:`fluid_rates`).
+
+    The partners' shares are scattered after i's list is done, from a per-thread row of
+    ``pair_weights`` (threads, list width; :func:`pair_weight_buffer`). With the scatter
+    inside the gather loop the pass cost about what the gathers alone and the scatter alone
+    cost, one after the other; split, the gather loop has no store but its row and runs
+    faster (measured, interleaved: 0.73-0.80x of the pass in the cells at 64 and 128 across
+    and the channels at 40 and 80; the densities the same to 5e-16). The same split does not
+    pay in :func:`fluid_rates`, whose four scattered sums then go through memory twice.
     """
     inv_h = 1.0 / h
     norm = norm_2d(h)
@@ -510,13 +524,16 @@ def summation_density(pos, rho, prs, n, h, mass, lx, ly, periodic_x, periodic_y,
         xi = pos[i, 0]
         yi = pos[i, 1]
         total = 0.0
-        for k in range(nbr_count[i]):
+        count = nbr_count[i]
+        for k in range(count):
             j = nbr[i, k]
             dx = min_image(xi - pos[j, 0], lx, periodic_x)
             dy = min_image(yi - pos[j, 1], ly, periodic_y)
             w, _ = w_dw_quintic(math.sqrt(dx * dx + dy * dy), inv_h, norm)  # 0 beyond 3h
             total += w
-            scratch[thread, j, 0] += w
+            pair_weights[thread, k] = w
+        for k in range(count):
+            scratch[thread, nbr[i, k], 0] += pair_weights[thread, k]
         for k in range(side_count[i]):
             j = side[i, k]
             yj = pos[j, 1]

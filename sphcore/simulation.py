@@ -386,7 +386,8 @@ class Solver:
                      np.zeros(n_total, np.int64), np.zeros(n_total, np.int64),
                      np.zeros((n_total, max_nbr), np.int32), np.zeros(n_total, np.int32),
                      np.zeros((n, max_nbr), np.int32), np.zeros((n, max_nbr), np.int8),
-                     np.zeros(n, np.int32), physics.scatter_buffer(n))
+                     np.zeros(n, np.int32), physics.scatter_buffer(n),
+                     physics.pair_weight_buffer(max_nbr))
         self.guard = (int(scheme.check_every), float(scheme.max_density_deviation),
                       float(scheme.max_mach * self.sound_speed))
         self._validate_output_times()

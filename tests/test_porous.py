@@ -54,7 +54,7 @@ def test_continuity_sees_solid_particles_at_rest(config):
      transport_coef, drift_correction, mirror_walls, _) = solver.physics
     fluid_rates(st[0], st[1], st[2], st[10], n, mass, h, nu, eta2, bx, by,
                 *solver.geometry[:6], continuity, stress, xsph_eps, repulsion,
-                transport_coef, drift_correction, mirror_walls, *solver.grid[6:],
+                transport_coef, drift_correction, mirror_walls, *solver.grid[6:12],
                 st[3], st[4], st[5])
     assert np.abs(st[4][:n]).max() == 0.0
 

@@ -132,6 +132,51 @@ def test_pair_loop_equals_a_direct_sum_over_all_pairs(config):
         assert np.abs(got[:n] - want).max() < 1e-9 * np.abs(want).max()
 
 
+@pytest.mark.parametrize("scene_kind", ["cell", "channel"])
+def test_summation_density_equals_a_direct_sum_over_all_particles(config, scene_kind):
+    # each fluid pair is listed once and its W scattered to the partner after the gather
+    # loop; against rho_i = m sum_j W_ij summed directly (numpy) over every particle, the
+    # solid ones and, in the channel, the mirror images of all of them across both walls,
+    # on disordered particles
+    from sphcore.kernel import w_quintic
+    from sphcore.porous import porous_cell
+    from porescale.geometry import cylinder_cell
+
+    rng = np.random.default_rng(11)
+    if scene_kind == "cell":
+        scene = porous_cell(cylinder_cell(0.5e-3), 24, 0.2, 1e-6, 1.1)
+    else:
+        scene = scenes.poiseuille_channel(16, 1e-3, 0.02, 1e-6)
+    dx = scene.spacing
+    jitter = rng.uniform(-0.2, 0.2, scene.positions.shape) * dx
+    if scene_kind == "channel":
+        jitter[:, 1] = np.clip(jitter[:, 1], -0.2 * dx, 0.2 * dx)
+    scene.positions[:] = scene.positions + jitter
+    scene.positions[:, 0] %= scene.lx
+    if scene_kind == "cell":
+        scene.positions[:, 1] %= scene.ly
+    solver = Solver(scene, _scheme(config, density="summation"),
+                    Control(stop="steps", steps=1, sample_interval=1e-3))
+    rates(solver)
+    n = scene.n_fluid
+    h, mass = solver.smoothing_length, solver.physics[0]
+    pos = solver.state[0]
+    sources = [pos]
+    if scene_kind == "channel":
+        sources += [pos * [1, -1], pos * [1, -1] + [0, 2 * scene.ly]]
+    want = np.zeros(n)
+    for src in sources:
+        d = pos[:n, None, :] - src[None, :, :]
+        d[..., 0] -= scene.lx * np.round(d[..., 0] / scene.lx)
+        if scene.periodic_y:
+            d[..., 1] -= scene.ly * np.round(d[..., 1] / scene.ly)
+        r = np.hypot(d[..., 0], d[..., 1])
+        want += mass * np.vectorize(lambda q: w_quintic(q, h))(r).sum(axis=1)
+    got = solver.state[2][:n]
+    assert scene.n_solid > 0 if scene_kind == "cell" else scene.n_solid == 0
+    assert np.abs(got - want).max() < 1e-12 * want.max()
+
+
 def test_early_poiseuille_profile_matches_series(config):
     sph = scheme_config(config, config["study_scheme"])
     rc = dict(config["run_control"], stop="time", end_time=0.1)
