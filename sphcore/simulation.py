@@ -441,7 +441,12 @@ class Solver:
                              "'time' or 'steps'")
         state = self.state
         pos, vel, rho = state[0], state[1], state[2]
-        integrator.rebuild_neighbours(pos, state[11], n, self.n_total, self.geometry, self.grid)
+        largest = integrator.rebuild_neighbours(pos, state[11], n, self.n_total, self.geometry,
+                                                self.grid)
+        if largest > min(self.grid[6].shape[1], self.grid[8].shape[1]):
+            # the pair loops would read past the lists' rows: refuse the initial state
+            # as advance refuses a clumped state later
+            self._raise(integrator.STATUS_NEIGHBOUR_OVERFLOW, 0, -1)
         integrator.compute_rates(state, n, self.n_total, self.physics, self.geometry,
                                  self.grid)
         if ctl.stop == "steps":

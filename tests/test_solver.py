@@ -443,6 +443,20 @@ def test_stability_run_classifies_stable_and_unstable(config):
     assert bad["max_density_deviation"] >= 0.0 or bad["reason"] == "non-finite state"
 
 
+def test_a_clumped_initial_state_is_refused_before_any_step(config):
+    # the lists hold a fixed number of neighbours (60% above a lattice's); particles piled
+    # into one spot overflow them at the first build, which must stop the run with the
+    # diagnosis instead of letting the pair loops read past the rows
+    scene = scenes.poiseuille_channel(16, 1e-3, 0.02, 1e-6)
+    scene.positions[:] = 0.5e-3 + 1e-6 * np.random.default_rng(3).uniform(
+        -1, 1, scene.positions.shape)
+    solver = Solver(scene, _scheme(config), Control(stop="steps", steps=10,
+                                                    sample_interval=1e-3))
+    with pytest.raises(SimulationDiverged, match="particle clumping") as err:
+        solver.run()
+    assert err.value.step == 0
+
+
 def test_fixed_time_step_beyond_the_stable_region_is_refused(config):
     scene = scenes.poiseuille_channel(16, 1e-3, 0.02, 1e-6)
     s = _scheme(config, time_step_mode="fixed", fixed_time_step=2e-3)   # ~5x automatic
