@@ -148,10 +148,8 @@ def test_summation_density_equals_a_direct_sum_over_all_particles(config, scene_
     else:
         scene = scenes.poiseuille_channel(16, 1e-3, 0.02, 1e-6)
     dx = scene.spacing
-    jitter = rng.uniform(-0.2, 0.2, scene.positions.shape) * dx
-    if scene_kind == "channel":
-        jitter[:, 1] = np.clip(jitter[:, 1], -0.2 * dx, 0.2 * dx)
-    scene.positions[:] = scene.positions + jitter
+    # within 0.2 dx of the lattice: the channel's first rows (0.5 dx) stay off the walls
+    scene.positions[:] = scene.positions + rng.uniform(-0.2, 0.2, scene.positions.shape) * dx
     scene.positions[:, 0] %= scene.lx
     if scene_kind == "cell":
         scene.positions[:, 1] %= scene.ly
