@@ -88,7 +88,9 @@ for ax, case in zip(axes.ravel(), cases):
     ax.xaxis.set_minor_formatter(NullFormatter())
     ax.yaxis.set_minor_formatter(NullFormatter())
     ax.legend(fontsize=7, loc="best")
-fig.suptitle("Run time against error (SPH on the cells: not built yet)", fontsize=10)
+fig.suptitle("Run time against error, SPH and FEM: channels against the series solution, "
+             "cells' k against the converged FEM (SPH) or the extrapolated k (FEM ladder)",
+             fontsize=10)
 fig.tight_layout()
 fig.savefig(smk.output.png, dpi=130)
 fig.savefig(smk.output.svg)
