@@ -153,6 +153,13 @@ def sort_by_lattice_cell(state, n, lx, ly, spacing):
 
 
 @njit(cache=True)
+def list_capacity(grid):
+    """Neighbours a row of the Verlet lists holds (the pair and the side lists alike): a
+    build that returns more has overflowed, and the pair loops must not run on it."""
+    return min(grid[6].shape[1], grid[8].shape[1])
+
+
+@njit(cache=True)
 def rebuild_neighbours(pos, pos_at_build, n_fluid, n, geometry, grid):
     """Rebuild the Verlet lists of all n particles (the first n_fluid fluid, the rest solid)
     from a fresh cell list; return the largest list length."""
@@ -220,7 +227,7 @@ def advance(n_steps, dt, state, n, n_total, physics, geometry, grid, skin, guard
     use_summation = continuity is None
     (lx, ly, periodic_x, periodic_y, wall_bottom, wall_top, u_wall_bottom, u_wall_top) = geometry
     nbr, nbr_count, side, side_image, side_count, scratch, pair_weights = grid[6:]
-    max_nbr = min(nbr.shape[1], side.shape[1])
+    max_nbr = list_capacity(grid)
     check_every, max_density_deviation, max_speed = guard
     largest_dev = 0.0
     rebuilds = 0

@@ -378,7 +378,7 @@ class Solver:
                          bool(scene.periodic_y), bool(scene.wall_bottom), bool(scene.wall_top),
                          float(scene.u_wall_bottom), float(scene.u_wall_top))
         ncx, ncy = grid_shape(scene.lx, scene.ly, r_list)
-        self.list_width = max_nbr = int(math.ceil(1.6 * math.pi * (r_list / dx) ** 2)) + 8
+        max_nbr = int(math.ceil(1.6 * math.pi * (r_list / dx) ** 2)) + 8
         # fluid pairs once (about half the neighbours) in nbr; solid targets list all their
         # fluid neighbours there, and a fluid particle's side list (solid neighbours,
         # mirror images) can hold as many
@@ -443,7 +443,7 @@ class Solver:
         pos, vel, rho = state[0], state[1], state[2]
         largest = integrator.rebuild_neighbours(pos, state[11], n, self.n_total, self.geometry,
                                                 self.grid)
-        if largest > self.list_width:
+        if largest > integrator.list_capacity(self.grid):
             # the pair loops would read past the lists' rows: refuse the initial state
             # as advance refuses a clumped state later
             self._raise(integrator.STATUS_NEIGHBOUR_OVERFLOW, 0, -1)
