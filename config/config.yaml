@@ -32,11 +32,6 @@ sph:
   transport_velocity:            # Adami et al. (2013) particle transport (paper: none)
     enabled: false
     background_pressure: 1.0     # p_b in units of rho0 c_s^2, acts on positions only
-    # Adami et al. (2013)'s momentum term for the particles' drift off the material velocity
-    # (physics.fluid_rates; needs enabled: true). Off: it moved the cylinder cell's k by
-    # +0.2 / +0.01 points at 32 / 64 across with the artificial stress on (single runs),
-    # +0.11 at 32 without it (stability sweep `drift_correction`), at the cost of a pair term
-    drift_correction: false
   wall_repulsion:
     enabled: true
     strength: 1.0                # D in units of the scene's velocity scale squared
@@ -44,11 +39,11 @@ sph:
     p1: 12
     p2: 4
   # no-slip at solid skeletons: adami (Adami et al. 2012: a solid particle takes minus the
-  # Shepard average of its fluid neighbours' velocity, the surface half-way), distance
-  # (that average extrapolated through zero at the true surface to the particle's depth)
-  # or quadratic (the neighbours' velocities fitted by a n + c n^2 in their distance n
-  # from the surface, extrapolated to the particle's depth; linear where the neighbours'
-  # distances spread over less than min_distance, as for the deepest layers)
+  # Shepard average of its fluid neighbours' velocity, the surface half-way) or quadratic
+  # (the neighbours' velocities fitted by a n + c n^2 in their distance n from the surface,
+  # extrapolated to the particle's depth; where the neighbours' distances spread over less
+  # than min_distance, as for the deepest layers, the average extrapolated linearly through
+  # zero at the true surface)
   no_slip:
     mode: adami
     # cap of the extrapolation ratio d_solid / d_fluid: on a flat face the three solid
@@ -148,7 +143,7 @@ validation:
   couette:
     wall_velocity: 2.5e-3        # V0 [m/s] of the upper plate
 
-benchmark:                        # sphcore.benchmark: Poiseuille channel speed
+benchmark:                        # porescale.benchmark: Poiseuille channel speed
   resolutions: [40, 80]          # Poiseuille channel, particles across
   threads: [1, 2]
   steps: 2000                    # fixed step count per timed run
@@ -180,7 +175,7 @@ cells:
     # scatters by 0.03-0.25% about its steady value: the steady test cannot go below that, and
     # the reported velocities are time averages after it passed: for at least
     # `min_average_time`, then until the standard error of the mean velocity (AR(1)
-    # estimate, sphcore.porous.mean_standard_error) is at most `average_tolerance` of it,
+    # estimate, porescale.averaging.mean_standard_error) is at most `average_tolerance` of it,
     # for at most `average_time`. Replayed on the histories of the a728215 study, which all
     # averaged 0.2 s: five of the six 64- and 128-across runs stop at 0.10-0.14 s with means
     # within 0.021% of the 0.2 s ones; the 32-across ones (scatter 0.13-0.22%) keep
@@ -242,14 +237,14 @@ fem:
     # from Sangani & Acrivos (1982) Table 1 (square arrays) in Basilisk's cylinders test
     reference_drag: [15.56, 24.83, 51.53, 102.9, 217.89, 532.55, 1763.0]
 
-# Stability study (sphcore.stability) on the Poiseuille channel: each parameter varied alone.
+# Stability study (porescale.stability) on the Poiseuille channel: each parameter varied alone.
 stability:
   resolution: 20                 # particles across
   end_time: 1.0                  # [s], about the time to steady state
   error_bound: 0.05              # steady L2 error above this: "inaccurate" (unstable)
   seed: 0                        # of the initial disorder
   # A default scene must sit inside the measured stable region by this factor in each
-  # dimensionless number (sphcore.stability.stability_numbers): courant, fourier,
+  # dimensionless number (porescale.stability.stability_numbers): courant, fourier,
   # force_number, compressibility.
   required_margin: 1.5
   # The region as measured by the last full study (rule stability_region recomputes it
@@ -290,7 +285,6 @@ stability:
       h_over_dx: [1.0, 1.1, 1.3, 1.6]
       disorder: [0.05, 0.1, 0.2]
       artificial_stress: [1]       # switched back on alone (the study scheme runs without)
-      drift_correction: [1]
       xsph: [0]
       wall_repulsion: [0]
       transport_velocity: [0]
@@ -306,11 +300,6 @@ media:
   # the same FEM k; for the Berea model each must be one of berea.fem_rasters
   check_resolutions: [128]
   min_throat_spacings: 4.0       # narrowest throat allowed, in lattice spacings
-  # true: start each force of the Darcy sweep from the steady state of the next smaller
-  # one, velocities scaled by the force ratio (the runs of one medium then go one after
-  # another). Off: it reaches the same state but saves nothing, since the steady test needs
-  # its 20-sample window from any start and cold runs are steady at 0.22-0.36 s
-  warm_start: false
   berea:
     image: ../shared/data/berea/berea_400x400x1.vtk   # relative to the project root
     voxel_size: 5.345e-6         # [m] (Imperial College Berea image)

@@ -138,13 +138,6 @@ def _semantic_problems(config):
             problems.append(f"media.check_resolutions contains {r}, which is not allowed; "
                             f"allowed: values of media.berea.fem_rasters "
                             f"{med['berea']['fem_rasters']} (the Berea rasters that exist)")
-    for name, override in [("sph", {})] + [(f"schemes.{k}", v)
-                                          for k, v in config["schemes"].items()]:
-        tv = deep_merge(config["sph"], override)["transport_velocity"]
-        if tv["drift_correction"] and not tv["enabled"]:
-            problems.append(f"{name}: transport_velocity.drift_correction = true is not "
-                            f"allowed with transport_velocity.enabled = false (the "
-                            f"correction is for the transport velocity's drift)")
     rep = config["sph"]["wall_repulsion"]
     if rep["p1"] <= rep["p2"]:
         problems.append(f"sph.wall_repulsion.p1 = {rep['p1']} is not allowed; allowed: "

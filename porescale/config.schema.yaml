@@ -51,7 +51,6 @@ $defs:
         properties:
           enabled: {$ref: "#/$defs/switch"}
           background_pressure: {type: number, exclusiveMinimum: 0, maximum: 100}
-          drift_correction: {$ref: "#/$defs/switch"}
       wall_repulsion:
         type: object
         additionalProperties: false
@@ -65,7 +64,7 @@ $defs:
         type: object
         additionalProperties: false
         properties:
-          mode: {enum: [adami, distance, quadratic]}
+          mode: {enum: [adami, quadratic]}
           max_ratio: {type: number, minimum: 1, maximum: 10}
           min_distance: {type: number, exclusiveMinimum: 0, maximum: 1}
       time_step:
@@ -107,7 +106,7 @@ properties:
                                          background_pressure]}
           artificial_stress: {required: [enabled, eps1, eps2, exponent]}
           xsph: {required: [enabled, eps]}
-          transport_velocity: {required: [enabled, background_pressure, drift_correction]}
+          transport_velocity: {required: [enabled, background_pressure]}
           wall_repulsion: {required: [enabled, strength, cutoff_ratio, p1, p2]}
           no_slip: {required: [mode, max_ratio, min_distance]}
           time_step: {required: [mode, fixed, max_factor, allow_unstable, cfl, viscous, force]}
@@ -370,16 +369,14 @@ properties:
               xsph: {type: array, items: {enum: [0, 1]}}
               wall_repulsion: {type: array, items: {enum: [0, 1]}}
               transport_velocity: {type: array, items: {enum: [0, 1]}}
-              drift_correction: {type: array, items: {enum: [0, 1]}}
               long_run: {type: array, items: {type: number, minimum: 1}}
   media:
     type: object
     additionalProperties: false
     required: [cell_size, porosity, resolution, body_forces, min_throat_spacings, berea,
                random, run_control, average_time, min_average_time, average_tolerance, fem,
-               warm_start, check_resolutions]
+               check_resolutions]
     properties:
-      warm_start: {type: boolean}
       check_resolutions:
         type: array
         items: {type: integer, minimum: 8, maximum: 1024}

@@ -13,18 +13,21 @@ A steady state is a fixed point (a = 0, drho = 0), so it does not depend on dt, 
 through the transport velocity, whose drift coefficient is (dt / 2) p_b (physics.py): in
 the cylinder cell at 32 across k moves by 0.5-0.8% per doubling of dt (stability study).
 
-``advance`` runs a chunk of steps entirely in Numba and returns a status code; the Python
-driver (``sphcore.simulation``) turns a non-zero code into an exception.
+``advance`` runs a chunk of steps entirely in Numba and returns a :class:`Chunk` with a
+status code; the Python driver (``sphcore.simulation``) turns a non-zero code into an
+exception.
 """
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit, prange
 
+from .boundaries import fluid_surface_distances, solid_boundary_values
 from .neighbours import bin_particles, build_verlet_list, max_displacement
-from .physics import (PRS_COLUMNS, equation_of_state, fluid_rates, fluid_surface_distances,
-                      pressure_terms, solid_boundary_values, summation_density)
+from .rates import equation_of_state, fluid_rates, summation_density
+from .terms import store_pressure_terms
 
 STATUS_OK = 0
 STATUS_NONFINITE = 1
@@ -35,60 +38,74 @@ STATUS_NEIGHBOUR_OVERFLOW = 5
 STATUS_IN_SOLID = 6
 
 
+class Chunk(NamedTuple):
+    """What :func:`advance` reports of a chunk of steps."""
+
+    status: int                      # STATUS_*
+    steps: int                       # steps done
+    max_density_deviation: float     # largest |rho/rho0 - 1| seen at the guard checks
+    rebuilds: int                    # Verlet-list rebuilds
+    culprit: int                     # particle that fired the guard, -1 if none
+    mean_u: float                    # time average over the chunk of the mean u_x [m/s]
+
+
 @njit(cache=True, parallel=True)
-def _drift_predict(pos, vel, rho, acc, drho, xsph, vel_pred, rho_pred, acc_old, drho_old,
-                   prs, n, dt, rest_density, p0, gamma, eps1, p_background, lx, ly, periodic_x,
-                   periodic_y, use_summation):
+def _drift_predict(particles, n, dt, eos, domain, continuity_density):
     """Drift positions, predict velocity (and, with the continuity density, density and
     pressure; summation density is computed from the new positions instead)."""
+    pos, vel, rho = particles.position, particles.velocity, particles.density
+    acc, drift, vel_pred = particles.acceleration, particles.drift, particles.velocity_predicted
+    rho_pred, drho, prs = particles.density_predicted, particles.density_rate, particles.pressure_terms
+    acc_old, drho_old = particles.acceleration_old, particles.density_rate_old
     half_dt2 = 0.5 * dt * dt
     for i in prange(n):
-        x = pos[i, 0] + dt * (vel[i, 0] + xsph[i, 0]) + half_dt2 * acc[i, 0]
-        y = pos[i, 1] + dt * (vel[i, 1] + xsph[i, 1]) + half_dt2 * acc[i, 1]
-        if periodic_x:
-            x -= lx * math.floor(x / lx)
-        if periodic_y:
-            y -= ly * math.floor(y / ly)
+        x = pos[i, 0] + dt * (vel[i, 0] + drift[i, 0]) + half_dt2 * acc[i, 0]
+        y = pos[i, 1] + dt * (vel[i, 1] + drift[i, 1]) + half_dt2 * acc[i, 1]
+        if domain.periodic_x:
+            x -= domain.lx * math.floor(x / domain.lx)
+        if domain.periodic_y:
+            y -= domain.ly * math.floor(y / domain.ly)
         pos[i, 0] = x
         pos[i, 1] = y
         vel_pred[i, 0] = vel[i, 0] + dt * acc[i, 0]
         vel_pred[i, 1] = vel[i, 1] + dt * acc[i, 1]
-        if not use_summation:
+        if continuity_density:
             rho_pred[i] = rho[i] + dt * drho[i]
-            (prs[i, 0], prs[i, 1], prs[i, 2], prs[i, 3],
-             prs[i, 4]) = pressure_terms(rho_pred[i], rest_density, p0, gamma, eps1,
-                                         p_background)
+            store_pressure_terms(prs, i, rho_pred[i], eos)
         acc_old[i, 0] = acc[i, 0]
         acc_old[i, 1] = acc[i, 1]
         drho_old[i] = drho[i]
 
 
 @njit(cache=True, parallel=True)
-def _correct(vel, rho, rho_pred, acc, drho, acc_old, drho_old, n, dt, use_summation):
+def _correct(particles, n, dt, continuity_density):
     """Trapezoidal update of velocity and (continuity) density; with summation density the
     density is the one of the new positions. Returns the sum of u_x [m/s]."""
+    vel, rho, acc, acc_old = (particles.velocity, particles.density, particles.acceleration,
+                              particles.acceleration_old)
     half_dt = 0.5 * dt
     total_u = 0.0
     for i in prange(n):
         vel[i, 0] += half_dt * (acc_old[i, 0] + acc[i, 0])
         vel[i, 1] += half_dt * (acc_old[i, 1] + acc[i, 1])
-        if use_summation:
-            rho[i] = rho_pred[i]
+        if continuity_density:
+            rho[i] += half_dt * (particles.density_rate_old[i] + particles.density_rate[i])
         else:
-            rho[i] += half_dt * (drho_old[i] + drho[i])
+            rho[i] = particles.density_predicted[i]
         total_u += vel[i, 0]
     return total_u
 
 
 @njit(cache=True)
-def guard_check(pos, vel, rho, n, rest_density, max_density_deviation, max_speed,
-                ly, wall_bottom, wall_top, solid_raster, raster_spacing):
+def guard_check(particles, n, rest_density, guard, domain):
     """Return (status, largest |rho/rho0 - 1|, offending particle) for the first n particles.
 
-    solid_raster[j, i] is True where the raster cell of side raster_spacing [m] lies wholly
-    inside a solid; a fluid particle in such a cell has entered the skeleton.
+    guard.solid_raster[j, i] is True where the raster cell of side guard.raster_spacing [m]
+    lies wholly inside a solid; a fluid particle in such a cell has entered the skeleton.
     """
-    ny_r, nx_r = solid_raster.shape
+    pos, vel, rho = particles.position, particles.velocity, particles.density
+    raster, spacing = guard.solid_raster, guard.raster_spacing
+    ny_r, nx_r = raster.shape
     largest = 0.0
     # where several criteria fire at one check, the most specific diagnosis wins:
     # non-finite > position (wall crossed, inside a solid) > density > speed
@@ -103,40 +120,31 @@ def guard_check(pos, vel, rho, n, rest_density, max_density_deviation, max_speed
         dev = abs(rho[i] / rest_density - 1.0)
         largest = max(largest, dev)
         if rank < 3:
-            if (wall_bottom and pos[i, 1] <= 0.0) or (wall_top and pos[i, 1] >= ly):
+            if (domain.wall_bottom and pos[i, 1] <= 0.0) or (domain.wall_top
+                                                            and pos[i, 1] >= domain.ly):
                 status, culprit, rank = STATUS_LEFT_DOMAIN, i, 3
-            elif solid_raster[int(pos[i, 1] / raster_spacing) % ny_r,
-                              int(pos[i, 0] / raster_spacing) % nx_r]:
+            elif raster[int(pos[i, 1] / spacing) % ny_r, int(pos[i, 0] / spacing) % nx_r]:
                 status, culprit, rank = STATUS_IN_SOLID, i, 3
-            elif rank < 2 and dev > max_density_deviation:
+            elif rank < 2 and dev > guard.max_density_deviation:
                 status, culprit, rank = STATUS_DENSITY, i, 2
             elif rank < 1 and (vel[i, 0] * vel[i, 0] + vel[i, 1] * vel[i, 1]
-                               > max_speed * max_speed):
+                               > guard.max_speed * guard.max_speed):
                 status, culprit, rank = STATUS_MACH, i, 1
     return status, largest, culprit
 
 
 @njit(cache=True)
-def sort_by_lattice_cell(state, n, lx, ly, spacing):
-    """Permute the first n (fluid) particles of every per-particle array of ``state`` into
-    x-major order of the lattice cells of side ``spacing`` [m] (dx) they sit in: the order
-    the initial lattice has (each lattice point alone in its cell, cells shifted by dx / 4 so
-    that points on or half-way between grid lines bin robustly). Shear flow scrambles the
-    initial order within a few hundred steps, and the pair loops then read their partners
-    from all over memory; this puts them back to the lattice's neighbours-in-memory order.
-    (Sorting by the coarser cells of the neighbour search, 3.5 dx wide, gained nothing: the
-    cylinder cell at 128 across ran to t = 0.25 s at 203 steps/s, 207 unsorted.)
-    A counting sort, stable, O(n + cells). Solid particles (index n on) never move and
-    keep their order. Particle identity is not kept: every per-particle array is permuted
-    alike, so outputs stay consistent; the lists must be rebuilt after it."""
-    pos = state[0]
-    nx = max(1, int(round(lx / spacing)))
-    ny = max(1, int(round(ly / spacing)))
+def lattice_order(position, n, domain, spacing):
+    """Permutation that puts the first n particles in x-major order of the lattice cells of
+    side ``spacing`` [m] they sit in (cells shifted by dx / 4 so that points on or half-way
+    between grid lines bin robustly). A counting sort, stable, O(n + cells)."""
+    nx = max(1, int(round(domain.lx / spacing)))
+    ny = max(1, int(round(domain.ly / spacing)))
     start = np.zeros(nx * ny + 1, np.int64)
     key = np.empty(n, np.int64)
     for i in range(n):
-        cx = int(math.floor(pos[i, 0] / spacing + 0.25)) % nx
-        cy = int(math.floor(pos[i, 1] / spacing + 0.25)) % ny
+        cx = int(math.floor(position[i, 0] / spacing + 0.25)) % nx
+        cy = int(math.floor(position[i, 1] / spacing + 0.25)) % ny
         key[i] = cx * ny + cy
         start[key[i] + 1] += 1
     for c in range(nx * ny):
@@ -145,138 +153,104 @@ def sort_by_lattice_cell(state, n, lx, ly, spacing):
     for i in range(n):
         perm[start[key[i]]] = i
         start[key[i]] += 1
-    for a in (state[0], state[1], state[3], state[5], state[6], state[8], state[11]):
-        a[:n] = a[perm]
-    for a in (state[2], state[4], state[7], state[9]):
-        a[:n] = a[perm]
-    state[10][:n] = state[10][perm]
+    return perm
 
 
 @njit(cache=True)
-def list_capacity(grid):
+def sort_by_lattice_cell(particles, n, domain, spacing):
+    """Permute the first n (fluid) particles of every array of ``particles`` into the
+    initial lattice's order (:func:`lattice_order`). Shear flow scrambles that order
+    within a few hundred steps, and the pair loops then read their partners from all over
+    memory; this puts them back to neighbours-in-memory order. Solid particles never move
+    and keep their order. Particle identity is not kept: every per-particle array is
+    permuted alike, so outputs stay consistent; the lists must be rebuilt after it."""
+    perm = lattice_order(particles.position, n, domain, spacing)
+    for a in (particles.position, particles.velocity, particles.acceleration,
+              particles.drift, particles.velocity_predicted, particles.acceleration_old,
+              particles.position_at_build):
+        a[:n] = a[perm]
+    for a in (particles.density, particles.density_rate, particles.density_predicted,
+              particles.density_rate_old):
+        a[:n] = a[perm]
+    particles.pressure_terms[:n] = particles.pressure_terms[perm]
+
+
+@njit(cache=True)
+def list_capacity(lists):
     """Neighbours a row of the Verlet lists holds (the pair and the side lists alike): a
     build that returns more has overflowed, and the pair loops must not run on it."""
-    return min(grid[6].shape[1], grid[8].shape[1])
+    return min(lists.pairs.shape[1], lists.side.shape[1])
 
 
 @njit(cache=True)
-def rebuild_neighbours(pos, pos_at_build, n_fluid, n, geometry, grid):
-    """Rebuild the Verlet lists of all n particles (the first n_fluid fluid, the rest solid)
+def rebuild_neighbours(particles, n_fluid, domain, lists):
+    """Rebuild the Verlet lists of all particles (the first n_fluid fluid, the rest solid)
     from a fresh cell list; return the largest list length."""
-    (lx, ly, periodic_x, periodic_y, wall_bottom, wall_top, u_wall_bottom, u_wall_top) = geometry
-    (r_list, ncx, ncy, cell_start, cell_particles, cell_of, nbr, nbr_count, side, side_image,
-     side_count, scratch) = grid[:12]
-    bin_particles(pos, lx, ly, ncx, ncy, cell_start, cell_particles, cell_of)
-    largest = build_verlet_list(pos, n_fluid, n, lx, ly, periodic_x, periodic_y, wall_bottom,
-                                wall_top, r_list, ncx, ncy, cell_start, cell_particles,
-                                nbr, nbr_count, side, side_image, side_count)
-    for i in range(n):
-        pos_at_build[i, 0] = pos[i, 0]
-        pos_at_build[i, 1] = pos[i, 1]
+    pos = particles.position
+    bin_particles(pos, domain, lists)
+    largest = build_verlet_list(pos, n_fluid, domain, lists)
+    particles.position_at_build[:] = pos
     return largest
 
 
 @njit(cache=True)
-def compute_rates(state, n, n_total, physics, geometry, grid):
-    """Rates of the n fluid particles at the current (pos, vel, rho) of ``state``, after the
-    boundary values of the solid particles n..n_total-1; used once at start-up."""
-    (pos, vel, rho, acc, drho, xsph, vel_pred, rho_pred, acc_old, drho_old, prs,
-     pos_at_build) = state
-    (mass, h, nu, eta2, body_x, body_y, rest_density, p0, gamma, eps1, p_background,
-     continuity, stress, xsph_eps, repulsion, transport_coef, drift_correction, mirror_walls,
-     surface) = physics
-    use_summation = continuity is None
-    (lx, ly, periodic_x, periodic_y, wall_bottom, wall_top, u_wall_bottom, u_wall_top) = geometry
-    nbr, nbr_count, side, side_image, side_count, scratch, pair_weights = grid[6:]
-    if use_summation:
-        summation_density(pos, rho, prs, n, h, mass, lx, ly, periodic_x, periodic_y,
-                          mirror_walls, nbr, nbr_count, side, side_image, side_count, scratch,
-                          pair_weights, rest_density, p0, gamma, eps1, p_background)
-    else:
-        equation_of_state(rho, prs, n, rest_density, p0, gamma, eps1, p_background)
-    if n_total > n:
-        fluid_surface_distances(pos, n, surface, side_count)
-        solid_boundary_values(pos, vel, rho, prs, n, n_total, h, body_x, body_y, rest_density,
-                              p0, gamma, eps1, p_background, lx, ly, periodic_x, periodic_y,
-                              nbr, nbr_count, surface)
-    fluid_rates(pos, vel, rho, prs, n, mass, h, nu, eta2, body_x, body_y,
-                lx, ly, periodic_x, periodic_y, wall_bottom, wall_top,
-                continuity, stress, xsph_eps, repulsion, transport_coef, drift_correction,
-                mirror_walls, nbr, nbr_count, side, side_image, side_count, scratch, acc, drho,
-                xsph)
+def evaluate_rates(particles, n, fluid, eos, domain, lists, terms):
+    """The rates of the n fluid particles at the predicted state, after the summation
+    density (if the scheme uses it) and the solid particles' boundary values."""
+    if terms.continuity is None:
+        # density from the new positions replaces the predicted one (and its pressure)
+        summation_density(particles, fluid, eos, domain, lists, terms.mirror_walls)
+    if particles.position.shape[0] > n:
+        fluid_surface_distances(particles.position, lists.side_count, terms.surface_no_slip)
+        solid_boundary_values(particles, n, fluid, eos, domain, lists, terms.surface_no_slip)
+    fluid_rates(particles, fluid, domain, lists, terms)
 
 
 @njit(cache=True)
-def advance(n_steps, dt, state, n, n_total, physics, geometry, grid, skin, guard,
-            solid_raster, raster_spacing, sort_spacing):
-    """Advance the n fluid particles ``n_steps`` steps of size dt [s]; particles
-    n..n_total-1 are fixed solid particles whose boundary values are renewed every step.
+def compute_rates(particles, n, fluid, eos, domain, lists, terms):
+    """Rates of the n fluid particles at the current state (position, velocity, density),
+    and the boundary values of the solid particles n..; used once at start-up."""
+    particles.velocity_predicted[:] = particles.velocity
+    particles.density_predicted[:] = particles.density
+    if terms.continuity is not None:
+        equation_of_state(particles.density_predicted, particles.pressure_terms, n, eos)
+    evaluate_rates(particles, n, fluid, eos, domain, lists, terms)
+    particles.velocity[:] = particles.velocity_predicted
+    particles.density[:] = particles.density_predicted
 
-    Returns (status, steps done, largest density deviation seen, list rebuilds, culprit,
-    time average over the chunk of the mean u_x [m/s]). The time average filters the
-    acoustic oscillations of the weakly compressible fluid out of the steady-state test.
-    Guard checks run every ``check_every`` steps and after the last step, so a divergence is
-    caught within check_every steps of its first sign. sort_spacing > 0 [m]: the fluid
-    particles are put back in lattice order (:func:`sort_by_lattice_cell`) at each rebuild.
+
+@njit(cache=True)
+def advance(n_steps, dt, particles, n, fluid, eos, domain, lists, terms, guard, skin,
+            sort_spacing):
+    """Advance the n fluid particles ``n_steps`` steps of size dt [s]; the particles from n
+    on are fixed solid particles whose boundary values are renewed every step. Returns a
+    :class:`Chunk`; its mean_u is the time average of the mean u_x over the chunk, which
+    filters the acoustic oscillations of the weakly compressible fluid out of the
+    steady-state test.
+
+    Guard checks run every ``guard.check_every`` steps and after the last step, so a
+    divergence is caught within check_every steps of its first sign. The lists are rebuilt
+    when a particle has moved skin / 2 [m]; sort_spacing > 0 [m]: the fluid particles are
+    put back in lattice order (:func:`sort_by_lattice_cell`) at each rebuild.
     """
-    (pos, vel, rho, acc, drho, xsph, vel_pred, rho_pred, acc_old, drho_old, prs,
-     pos_at_build) = state
-    (mass, h, nu, eta2, body_x, body_y, rest_density, p0, gamma, eps1, p_background,
-     continuity, stress, xsph_eps, repulsion, transport_coef, drift_correction, mirror_walls,
-     surface) = physics
-    use_summation = continuity is None
-    (lx, ly, periodic_x, periodic_y, wall_bottom, wall_top, u_wall_bottom, u_wall_top) = geometry
-    nbr, nbr_count, side, side_image, side_count, scratch, pair_weights = grid[6:]
-    max_nbr = list_capacity(grid)
-    check_every, max_density_deviation, max_speed = guard
+    continuity_density = terms.continuity is not None
+    max_nbr = list_capacity(lists)
     largest_dev = 0.0
     rebuilds = 0
     sum_mean_u = 0.0
     for step in range(n_steps):
-        _drift_predict(pos, vel, rho, acc, drho, xsph, vel_pred, rho_pred, acc_old, drho_old,
-                       prs, n, dt, rest_density, p0, gamma, eps1, p_background, lx, ly,
-                       periodic_x, periodic_y, use_summation)
-        if max_displacement(pos, pos_at_build, n, lx, ly, periodic_x, periodic_y) > 0.5 * skin:
+        _drift_predict(particles, n, dt, eos, domain, continuity_density)
+        if max_displacement(particles, n, domain) > 0.5 * skin:
             rebuilds += 1
             if sort_spacing > 0.0:
-                sort_by_lattice_cell(state, n, lx, ly, sort_spacing)
-            if rebuild_neighbours(pos, pos_at_build, n, n_total, geometry, grid) > max_nbr:
-                return STATUS_NEIGHBOUR_OVERFLOW, step + 1, largest_dev, rebuilds, -1, 0.0
-        if use_summation:
-            # density from the new positions replaces the predicted one (and its pressure)
-            summation_density(pos, rho_pred, prs, n, h, mass, lx, ly, periodic_x, periodic_y,
-                              mirror_walls, nbr, nbr_count, side, side_image, side_count,
-                              scratch, pair_weights, rest_density, p0, gamma, eps1,
-                              p_background)
-        if n_total > n:
-            fluid_surface_distances(pos, n, surface, side_count)
-            solid_boundary_values(pos, vel_pred, rho_pred, prs, n, n_total, h, body_x, body_y,
-                                  rest_density, p0, gamma, eps1, p_background, lx, ly,
-                                  periodic_x, periodic_y, nbr, nbr_count, surface)
-        fluid_rates(pos, vel_pred, rho_pred, prs, n, mass, h, nu, eta2, body_x, body_y,
-                    lx, ly, periodic_x, periodic_y, wall_bottom, wall_top,
-                    continuity, stress, xsph_eps, repulsion, transport_coef, drift_correction,
-                    mirror_walls, nbr, nbr_count, side, side_image, side_count, scratch, acc,
-                    drho, xsph)
-        sum_mean_u += _correct(vel, rho, rho_pred, acc, drho, acc_old, drho_old, n, dt,
-                               use_summation) / n
-        if (step + 1) % check_every == 0 or step == n_steps - 1:
-            status, dev, culprit = guard_check(pos, vel, rho, n, rest_density,
-                                               max_density_deviation, max_speed,
-                                               ly, wall_bottom, wall_top, solid_raster,
-                                               raster_spacing)
+                sort_by_lattice_cell(particles, n, domain, sort_spacing)
+            if rebuild_neighbours(particles, n, domain, lists) > max_nbr:
+                return Chunk(STATUS_NEIGHBOUR_OVERFLOW, step + 1, largest_dev, rebuilds, -1, 0.0)
+        evaluate_rates(particles, n, fluid, eos, domain, lists, terms)
+        sum_mean_u += _correct(particles, n, dt, continuity_density) / n
+        if (step + 1) % guard.check_every == 0 or step == n_steps - 1:
+            status, dev, culprit = guard_check(particles, n, eos.rest_density, guard, domain)
             largest_dev = max(largest_dev, dev)
             if status != STATUS_OK:
-                return status, step + 1, largest_dev, rebuilds, culprit, 0.0
-    return STATUS_OK, n_steps, largest_dev, rebuilds, -1, sum_mean_u / n_steps
-
-
-def allocate_state(pos, vel, rho):
-    """Tuple of the per-particle arrays ``advance`` works on (copies of the inputs)."""
-    n = pos.shape[0]
-    pos = np.ascontiguousarray(pos, dtype=np.float64).copy()
-    vel = np.ascontiguousarray(vel, dtype=np.float64).copy()
-    rho = np.ascontiguousarray(rho, dtype=np.float64).copy()
-    zeros2 = lambda: np.zeros((n, 2))  # noqa: E731
-    return (pos, vel, rho, zeros2(), np.zeros(n), zeros2(), zeros2(), np.zeros(n), zeros2(),
-            np.zeros(n), np.zeros((n, PRS_COLUMNS)), pos.copy())
+                return Chunk(status, step + 1, largest_dev, rebuilds, culprit, 0.0)
+    return Chunk(STATUS_OK, n_steps, largest_dev, rebuilds, -1, sum_mean_u / n_steps)

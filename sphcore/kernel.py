@@ -10,6 +10,11 @@ from numba import njit
 
 SUPPORT = 3.0  # kernel support radius in units of h
 
+# fast-math for the pair loops, without reassociation ("reassoc"): the pair sums keep their
+# order, so a pass gives the same sums whatever shape its loop has, and LLVM does not
+# vectorise the neighbour loop into gathers, measured 2.7x slower (docs/decisions.md)
+PAIR_LOOP_FASTMATH = {"nnan", "ninf", "nsz", "arcp", "contract", "afn"}
+
 
 @njit(cache=True, inline="always")
 def norm_2d(h):
@@ -74,3 +79,18 @@ def w_dw_quintic(r, inv_h, norm):
     w = a4 * max(3.0 - q, 0.0) - 6.0 * b4 * max(2.0 - q, 0.0) + 15.0 * c4 * t
     d = -5.0 * a4 + 30.0 * b4 - 75.0 * c4
     return norm * w, norm * d * inv_h
+
+
+@njit(cache=True, inline="always")
+def pair_kernel(dx, dy, inv_h, norm):
+    """Kernel values of a pair at separation (dx, dy) [m]: (r^2 [m^2], r [m], 1/r [1/m],
+    W [1/m^2], dW/dr [1/m^3], grad_i W x and y [1/m^3]).
+
+    No test of the support: the kernel is exactly zero beyond it, and a branch per pair
+    would be mispredicted once the lattice is sheared (see :func:`w_dw_quintic`).
+    Coincident particles get a zero gradient."""
+    r2 = dx * dx + dy * dy
+    r = math.sqrt(r2)
+    inv_r = 1.0 / max(r, 1e-300)
+    w, dwdr = w_dw_quintic(r, inv_h, norm)
+    return r2, r, inv_r, w, dwdr, dwdr * inv_r * dx, dwdr * inv_r * dy

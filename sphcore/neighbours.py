@@ -51,21 +51,21 @@ def image_y(y, image, ly):
 
 
 @njit(cache=True)
-def bin_particles(pos, lx, ly, ncx, ncy, cell_start, cell_particles, cell_of):
-    """Counting sort of particles into an ncx x ncy grid over [0, lx) x [0, ly).
+def bin_particles(position, domain, lists):
+    """Counting sort of all particles into the lists' cells_x x cells_y grid over the domain.
 
-    Fills cell_start (ncx*ncy + 1) and cell_particles (N) so that the particles of cell c are
-    cell_particles[cell_start[c]:cell_start[c+1]]; cell_of is scratch of length N.
+    Fills lists.cell_start (cells + 1) and lists.cell_particles (N) so that the particles of
+    cell c are cell_particles[cell_start[c]:cell_start[c+1]]; lists.cell_of is scratch.
     """
-    n = pos.shape[0]
+    ncx, ncy = lists.cells_x, lists.cells_y
+    cell_start, cell_particles, cell_of = lists.cell_start, lists.cell_particles, lists.cell_of
+    n = position.shape[0]
     ncell = ncx * ncy
     for c in range(ncell + 1):
         cell_start[c] = 0
     for i in range(n):
-        cx = int(pos[i, 0] / lx * ncx)
-        cy = int(pos[i, 1] / ly * ncy)
-        cx = min(max(cx, 0), ncx - 1)
-        cy = min(max(cy, 0), ncy - 1)
+        cx = min(max(int(position[i, 0] / domain.lx * ncx), 0), ncx - 1)
+        cy = min(max(int(position[i, 1] / domain.ly * ncy), 0), ncy - 1)
         c = cx * ncy + cy
         cell_of[i] = c
         cell_start[c + 1] += 1
@@ -91,66 +91,71 @@ def _cell_range(c, nc, periodic):
     return max(c - 1, 0), min(c + 1, nc - 1) - max(c - 1, 0) + 1
 
 
-@njit(cache=True, parallel=True)
-def build_verlet_list(
-    pos, n_fluid, n_targets, lx, ly, periodic_x, periodic_y, wall_bottom, wall_top,
-    r_list, ncx, ncy, cell_start, cell_particles, nbr, nbr_count, side, side_image, side_count,
-):
-    """Fill the Verlet lists of the first n_targets particles; return the largest count.
+@njit(cache=True, inline="always")
+def _visited_cells(xi, yi, domain, lists):
+    """(first column, columns, first row, rows) of the cells round the point (xi, yi) [m]."""
+    cx = int(math.floor(xi / (domain.lx / lists.cells_x)))
+    cy = int(math.floor(yi / (domain.ly / lists.cells_y)))
+    x0, nxv = _cell_range(min(max(cx, 0), lists.cells_x - 1), lists.cells_x, domain.periodic_x)
+    if domain.periodic_y:
+        y0, nyv = _cell_range(min(max(cy, 0), lists.cells_y - 1), lists.cells_y, True)
+    else:
+        # the image of i may lie outside the grid; visit the rows within one cell
+        y0 = max(cy - 1, 0)
+        nyv = min(cy + 1, lists.cells_y - 1) - y0 + 1
+    return x0, nxv, y0, nyv
 
-    Fluid particle i (i < n_fluid) gets two lists: ``nbr[i, :nbr_count[i]]`` the fluid
+
+@njit(cache=True, inline="always")
+def _skip_pair(image, fluid_i, fluid_j, i, j):
+    """A fluid pair is listed once, with its smaller index; solid pairs are not listed."""
+    if image != IMAGE_REAL:
+        return False
+    return (fluid_i and fluid_j and j <= i) or (not fluid_i and not fluid_j)
+
+
+@njit(cache=True, parallel=True)
+def build_verlet_list(position, n_fluid, domain, lists):
+    """Fill the Verlet lists of all particles; return the largest count.
+
+    Fluid particle i (i < n_fluid) gets two lists: ``pairs[i, :pair_count[i]]`` the fluid
     particles j > i (each fluid pair once, for the pair loops that update both sides), and
     ``side[i, :side_count[i]]`` with image codes ``side_image`` the neighbours whose pair
-    updates i only: solid particles, and mirror images of fluid particles (i's own included).
-    Solid particle w (w >= n_fluid) gets its fluid neighbours in ``nbr`` (its boundary
-    values gather from them) and no side list: ``side`` and ``side_count`` have rows for
-    the fluid particles only.
+    updates i only: solid particles, and mirror images of fluid particles (i's own
+    included). Solid particle w (w >= n_fluid) gets its fluid neighbours in ``pairs`` (its
+    boundary values gather from them) and no side list.
 
     A list whose count exceeds its width keeps counting without writing, so the caller sees
     the overflow in the return value and can refuse the list.
     """
-    max_nbr = nbr.shape[1]
-    max_side = side.shape[1]
-    r2 = r_list * r_list
-    csx = lx / ncx
-    csy = ly / ncy
-    for i in prange(n_targets):
-        count = 0
-        count_side = 0
+    nbr, side, side_image = lists.pairs, lists.side, lists.side_image
+    pair_count, side_count = lists.pair_count, lists.side_count
+    cell_start, cell_particles = lists.cell_start, lists.cell_particles
+    max_nbr, max_side = nbr.shape[1], side.shape[1]
+    r2 = lists.radius * lists.radius
+    for i in prange(position.shape[0]):
+        count = count_side = 0
         fluid_i = i < n_fluid
-        xi = pos[i, 0]
+        xi = position[i, 0]
         for image in range(3):
-            if image == IMAGE_BOTTOM and not (wall_bottom and pos[i, 1] < r_list):
+            if image == IMAGE_BOTTOM and not (domain.wall_bottom and position[i, 1] < lists.radius):
                 continue
-            if image == IMAGE_TOP and not (wall_top and ly - pos[i, 1] < r_list):
+            if image == IMAGE_TOP and not (domain.wall_top
+                                           and domain.ly - position[i, 1] < lists.radius):
                 continue
             # mirroring is an isometry: image j' is near i iff j is near the image of i
-            yi = image_y(pos[i, 1], image, ly)
-            cx = int(math.floor(xi / csx))
-            cy = int(math.floor(yi / csy))
-            x0, nxv = _cell_range(min(max(cx, 0), ncx - 1), ncx, periodic_x)
-            if periodic_y:
-                y0, nyv = _cell_range(min(max(cy, 0), ncy - 1), ncy, True)
-            else:
-                # the image of i may lie outside the grid; visit the rows within one cell
-                y0 = max(cy - 1, 0)
-                nyv = min(cy + 1, ncy - 1) - y0 + 1
+            yi = image_y(position[i, 1], image, domain.ly)
+            x0, nxv, y0, nyv = _visited_cells(xi, yi, domain, lists)
             for a in range(nxv):
-                gx = (x0 + a) % ncx
                 for b in range(nyv):
-                    gy = (y0 + b) % ncy
-                    c = gx * ncy + gy
+                    c = ((x0 + a) % lists.cells_x) * lists.cells_y + (y0 + b) % lists.cells_y
                     for k in range(cell_start[c], cell_start[c + 1]):
                         j = cell_particles[k]
                         fluid_j = j < n_fluid
-                        if image == IMAGE_REAL:
-                            # a fluid pair is listed once, with its smaller index
-                            if fluid_i and fluid_j and j <= i:
-                                continue
-                            if not fluid_i and not fluid_j:
-                                continue
-                        dx = min_image(xi - pos[j, 0], lx, periodic_x)
-                        dy = min_image(yi - pos[j, 1], ly, periodic_y)
+                        if _skip_pair(image, fluid_i, fluid_j, i, j):
+                            continue
+                        dx = min_image(xi - position[j, 0], domain.lx, domain.periodic_x)
+                        dy = min_image(yi - position[j, 1], domain.ly, domain.periodic_y)
                         if dx * dx + dy * dy < r2:
                             if image == IMAGE_REAL and (fluid_j or not fluid_i):
                                 if count < max_nbr:
@@ -161,40 +166,41 @@ def build_verlet_list(
                                     side[i, count_side] = j
                                     side_image[i, count_side] = image
                                 count_side += 1
-        nbr_count[i] = count
+        pair_count[i] = count
         if fluid_i:
-            side_count[i] = count_side     # the side lists have rows for fluid particles only
+            side_count[i] = count_side   # side lists have rows for fluid particles only
     largest = 0
-    for i in range(n_targets):
-        largest = max(largest, nbr_count[i])
+    for i in range(position.shape[0]):
+        largest = max(largest, lists.pair_count[i])
     for i in range(n_fluid):
-        largest = max(largest, side_count[i])
+        largest = max(largest, lists.side_count[i])
     return largest
 
 
-def full_pairs(n_fluid, n_targets, nbr, nbr_count, side, side_image, side_count):
+def full_pairs(n_fluid, lists):
     """Set of (i, j, image) of every pair in the lists of :func:`build_verlet_list`, each
     fluid pair from both sides (what a search from each particle would find; tests)."""
     pairs = set()
-    for i in range(n_targets):
-        for k in range(nbr_count[i]):
-            j = int(nbr[i, k])
+    for i in range(lists.pair_count.shape[0]):
+        for k in range(lists.pair_count[i]):
+            j = int(lists.pairs[i, k])
             pairs.add((i, j, IMAGE_REAL))
             if i < n_fluid:
                 pairs.add((j, i, IMAGE_REAL))
     for i in range(n_fluid):
-        for k in range(side_count[i]):
-            pairs.add((i, int(side[i, k]), int(side_image[i, k])))
+        for k in range(lists.side_count[i]):
+            pairs.add((i, int(lists.side[i, k]), int(lists.side_image[i, k])))
     return pairs
 
 
 @njit(cache=True)
-def max_displacement(pos, pos_at_build, n, lx, ly, periodic_x, periodic_y):
+def max_displacement(particles, n, domain):
     """Largest displacement [m] of the first n particles since the last list build."""
+    pos, pos_at_build = particles.position, particles.position_at_build
     largest2 = 0.0
     for i in range(n):
-        dx = min_image(pos[i, 0] - pos_at_build[i, 0], lx, periodic_x)
-        dy = min_image(pos[i, 1] - pos_at_build[i, 1], ly, periodic_y)
+        dx = min_image(pos[i, 0] - pos_at_build[i, 0], domain.lx, domain.periodic_x)
+        dy = min_image(pos[i, 1] - pos_at_build[i, 1], domain.ly, domain.periodic_y)
         largest2 = max(largest2, dx * dx + dy * dy)
     return math.sqrt(largest2)
 

@@ -12,10 +12,18 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import integrator, physics
+from porescale.geometry import cylinder_cell
+
+from . import integrator
+from .boundaries import surface_distances
 from .eos import reference_pressure
 from .kernel import SUPPORT, w_quintic
 from .neighbours import grid_shape
+from .porous import porous_cell
+from .scenes import poiseuille_channel
+from .state import (ArtificialStress, Domain, EquationOfState, Fluid, Guard, MirrorWalls,
+                    SurfaceNoSlip, Terms, WallRepulsion, allocate_lists, allocate_particles)
+from .steady import SteadyDetector
 from .timestep import morris_sound_speed, time_step_limits
 
 log = logging.getLogger("sphcore")
@@ -85,13 +93,12 @@ class Scheme:
     xsph_eps: float = 0.3
     transport_velocity: bool = False
     transport_pressure: float = 1.0     # p_b in units of rho0 c_s^2
-    drift_correction: bool = False      # momentum follows the transport drift (physics)
     wall_repulsion: bool = True
     repulsion_strength: float = 1.0
     repulsion_cutoff_ratio: float = 0.5
     repulsion_p1: float = 12.0
     repulsion_p2: float = 4.0
-    no_slip: str = "adami"              # adami | distance | quadratic (see physics)
+    no_slip: str = "adami"              # adami | quadratic (see boundaries)
     no_slip_max_ratio: float = 6.0
     no_slip_min_distance: float = 0.25  # in units of dx
     time_step_mode: str = "auto"
@@ -124,7 +131,6 @@ class Scheme:
             xsph=sph["xsph"]["enabled"], xsph_eps=sph["xsph"]["eps"],
             transport_velocity=sph["transport_velocity"]["enabled"],
             transport_pressure=sph["transport_velocity"]["background_pressure"],
-            drift_correction=sph["transport_velocity"]["drift_correction"],
             wall_repulsion=rep["enabled"], repulsion_strength=rep["strength"],
             repulsion_cutoff_ratio=rep["cutoff_ratio"], repulsion_p1=rep["p1"],
             repulsion_p2=rep["p2"],
@@ -163,97 +169,6 @@ class Control:
                    steady_window=rc["steady_window"],
                    output_times=tuple(output_times),
                    progress_interval=rc["progress_interval"])
-
-
-def fit_relaxation(times, values, t_now):
-    """Least-squares fit of u(t) = u_inf - A exp(-lam (t - t_now)) to samples.
-
-    Variable projection: for a given decay rate lam the model is linear in (u_inf, A), so the
-    residual is minimised over lam alone, on a log grid refined around its best point.
-    lam is searched between 0.3 / (window span) (slower: indistinguishable from a drift) and
-    3 / (sample spacing). Returns (u_inf, A, lam, residual rms); A is the distance of the
-    fitted curve from its limit at t_now.
-    """
-    t = np.asarray(times, dtype=float) - t_now
-    u = np.asarray(values, dtype=float)
-    span = t[-1] - t[0]
-    spacing = span / (len(t) - 1)
-    lo, hi = math.log(0.3 / span), math.log(3.0 / spacing)
-
-    def solve(log_rates):
-        e = np.exp(-np.exp(log_rates)[:, None] * t[None, :])     # (G, M)
-        n = t.size
-        se, see = e.sum(axis=1), (e * e).sum(axis=1)
-        su, seu = u.sum(), (e * u).sum(axis=1)
-        det = n * see - se * se
-        det = np.where(det == 0.0, np.finfo(float).tiny, det)
-        u_inf = (see * su - se * seu) / det
-        amp = (se * su - n * seu) / det        # model u = u_inf - amp * e
-        resid = u[None, :] - (u_inf[:, None] - amp[:, None] * e)
-        return (resid * resid).sum(axis=1), u_inf, amp
-
-    grid = np.linspace(lo, hi, 41)
-    for _ in range(5):
-        sse, u_inf, amp = solve(grid)
-        k = int(np.argmin(sse))
-        step = grid[1] - grid[0]
-        best = grid[k]
-        grid = np.linspace(max(best - step, lo), min(best + step, hi), 21)
-    return float(u_inf[k]), float(amp[k]), math.exp(best), math.sqrt(sse[k] / t.size)
-
-
-class SteadyDetector:
-    """Steady-state test on the mean velocity, averaged over each sample interval.
-
-    Near steady state a diffusive flow relaxes exponentially, u(t) = u_inf - A exp(-lam t)
-    with lam set by its slowest mode. Over the last ``window`` samples this model is fitted
-    by least squares (:func:`fit_relaxation`), and |A| / |u_inf| is the estimated remaining
-    relative change. The run is steady when that estimate is below the tolerance for
-    ``consecutive`` samples in a row. A fit over many samples, of interval averages,
-    is insensitive to the acoustic noise of a weakly compressible fluid, which makes
-    increment ratios of successive samples useless below ~1e-4 (measured on the 40 x 40
-    Poiseuille channel: the fitted lam is 9.86 /s against the exact pi^2 nu / L^2 = 9.87 /s,
-    and the estimate follows the series solution's remaining change down to ~5e-5).
-    A drift slower than the window resolves fits with a large A, so it is never steady, and
-    the estimate is never below the rms scatter of the samples about the fit, so a noisy
-    signal (e.g. disordered particles in a porous cell) cannot pass for a steady one.
-    """
-
-    # the fit has three parameters (u_inf, A, lam): fewer samples than this leave none over
-    MIN_WINDOW = 4
-
-    def __init__(self, tolerance, consecutive, window=20):
-        if int(window) != window or window < self.MIN_WINDOW:
-            raise ValueError(f"run_control.steady_window = {window} is not allowed; allowed: an "
-                             f"integer >= {self.MIN_WINDOW} (samples in the relaxation fit)")
-        self.tolerance, self.consecutive, self.window = tolerance, consecutive, int(window)
-        self.times, self.samples, self.remaining = [], [], []
-        self.rate = math.nan
-        self._streak = 0
-
-    def add(self, value, sample_time, t_now):
-        """Add an interval average at its mid-time; return True once steady at t_now."""
-        self.times.append(sample_time)
-        self.samples.append(value)
-        remaining = math.inf
-        if len(self.samples) >= self.window:
-            u_inf, amp, self.rate, rms = fit_relaxation(self.times[-self.window:],
-                                                         self.samples[-self.window:], t_now)
-            # a noisy signal is never steadier than its own scatter about the fit
-            if u_inf != 0.0:
-                remaining = max(abs(amp), rms) / abs(u_inf)
-            elif amp == 0.0 and rms == 0.0:
-                remaining = 0.0
-        self.remaining.append(remaining)
-        self._streak = self._streak + 1 if remaining < self.tolerance else 0
-        return self._streak >= self.consecutive
-
-    def time_to_steady(self):
-        """Simulated time [s] still needed if the relaxation continues (inf if unknown)."""
-        rem = self.remaining[-1] if self.remaining else math.inf
-        if not (math.isfinite(rem) and self.rate > 0.0):
-            return math.inf
-        return math.log(rem / self.tolerance) / self.rate if rem > self.tolerance else 0.0
 
 
 @dataclass
@@ -323,8 +238,65 @@ def choose_time_step(scene, scheme, sound_speed, sample_interval):
     return sample_interval / n, limits
 
 
+def scheme_terms(scene, scheme, dt, sound_speed, p0):
+    """The :class:`Terms` of a scheme on a scene: each optional term's parameters, None
+    where it is off (Numba then compiles the pair loops without it)."""
+    dx = scene.spacing
+    h = scheme.smoothing_length_ratio * dx
+    v_scale = max(scene.velocity_scale, 1e-30)
+    stress = ArtificialStress(float(scheme.eps2), int(scheme.stress_exponent),
+                              float(1.0 / w_quintic(dx, h)))
+    repulsion = WallRepulsion(float(scheme.repulsion_strength * v_scale**2),
+                              float(scheme.repulsion_cutoff_ratio * dx),
+                              float(scheme.repulsion_p1), float(scheme.repulsion_p2))
+    transport = float(0.5 * dt * scheme.transport_pressure * scheme.rest_density
+                      * sound_speed**2)
+    walls = MirrorWalls(float(scene.u_wall_bottom), float(scene.u_wall_top))
+    return Terms(
+        continuity=None if scheme.density == "summation" else True,
+        artificial_stress=stress if scheme.artificial_stress else None,
+        xsph=float(scheme.xsph_eps) if scheme.xsph else None,
+        wall_repulsion=repulsion if scheme.wall_repulsion else None,
+        transport_velocity=transport if scheme.transport_velocity else None,
+        mirror_walls=walls if (scene.wall_bottom or scene.wall_top) else None,
+        surface_no_slip=surface_no_slip(scene, scheme))
+
+
+def surface_no_slip(scene, scheme):
+    """The :class:`SurfaceNoSlip` of a scene with solid particles and the quadratic no-slip,
+    else None (Adami's no-slip, or no solid). Solids never move, so their depths are taken
+    once."""
+    if scheme.no_slip == "adami" or scene.n_solid == 0:
+        return None
+    raster = np.ascontiguousarray(scene.surface_distance, dtype=np.float64)
+    spacing = float(scene.surface_spacing)
+    solid = np.ascontiguousarray(scene.solid_positions, dtype=np.float64)
+    depth = np.maximum(-surface_distances(solid, raster, spacing), 0.0)
+    return SurfaceNoSlip(raster, spacing, float(scheme.no_slip_max_ratio),
+                         float(scheme.no_slip_min_distance * scene.spacing), depth,
+                         np.zeros(scene.n_fluid))
+
+
+def neighbour_lists(scene, list_radius):
+    """Empty :class:`NeighbourLists` for a scene: fluid pairs once (about half the
+    neighbours) in ``pairs``; solid particles list all their fluid neighbours there, and a
+    fluid particle's side list (solid neighbours, mirror images) can hold as many."""
+    if min(scene.lx, scene.ly) < 2.0 * list_radius:
+        raise ValueError(
+            f"domain {scene.lx:g} x {scene.ly:g} m is smaller than twice the neighbour "
+            f"radius {list_radius:g} m; use a finer resolution")
+    ncx, ncy = grid_shape(scene.lx, scene.ly, list_radius)
+    width = int(math.ceil(1.6 * math.pi * (list_radius / scene.spacing) ** 2)) + 8
+    return allocate_lists(list_radius, ncx, ncy, scene.n_fluid,
+                          scene.n_fluid + scene.n_solid, width)
+
+
 class Solver:
-    """A prepared SPH run of one scene: arrays allocated, sound speed and dt chosen."""
+    """A prepared SPH run of one scene: arrays allocated, sound speed and dt chosen.
+
+    Its state is in named containers (:mod:`sphcore.state`): ``particles``, ``fluid``,
+    ``eos``, ``domain``, ``lists``, ``terms`` and ``guard``.
+    """
 
     def __init__(self, scene, scheme, control):
         self.scene, self.scheme, self.control = scene, scheme, control
@@ -333,81 +305,30 @@ class Solver:
                                                    control.sample_interval)
         self.steps_per_sample = int(round(control.sample_interval / self.dt))
         dx = scene.spacing
-        h = scheme.smoothing_length_ratio * dx
-        self.smoothing_length = h
+        self.smoothing_length = h = scheme.smoothing_length_ratio * dx
         self.skin = scheme.skin_ratio * h
-        r_list = SUPPORT * h + self.skin
-        if min(scene.lx, scene.ly) < 2.0 * r_list:
-            raise ValueError(
-                f"domain {scene.lx:g} x {scene.ly:g} m is smaller than twice the neighbour "
-                f"radius {r_list:g} m; use a finer resolution")
-        n = scene.n_fluid
-        self.n_total = n_total = n + scene.n_solid
-        rho0 = np.full(n_total, scheme.rest_density)
-        self.state = integrator.allocate_state(
+        self.lists = neighbour_lists(scene, SUPPORT * h + self.skin)
+        self.n_total = scene.n_fluid + scene.n_solid
+        self.particles = allocate_particles(
             np.vstack([scene.positions, scene.solid_positions]),
-            np.vstack([scene.velocities, np.zeros_like(scene.solid_positions)]), rho0)
-        self.solid_raster = np.ascontiguousarray(scene.solid_raster, dtype=np.bool_)
-        mass = scheme.rest_density * dx * dx
+            np.vstack([scene.velocities, np.zeros_like(scene.solid_positions)]),
+            np.full(self.n_total, scheme.rest_density))
         p0 = reference_pressure(self.sound_speed, scheme.rest_density, scheme.gamma)
-        v_scale = max(scene.velocity_scale, 1e-30)
-        # switched-off terms are None: Numba compiles the pair loop without them
-        # (see physics.fluid_rates)
-        self.physics = (
-            float(mass), float(h), float(scheme.viscosity),
-            float(scheme.viscosity_softening * h * h),
-            float(scene.body_force[0]), float(scene.body_force[1]),
-            float(scheme.rest_density), float(p0), float(scheme.gamma),
-            float(scheme.eps1 if scheme.artificial_stress else 0.0),
-            float(scheme.background_pressure * p0),
-            None if scheme.density == "summation" else True,
-            (float(scheme.eps2), int(scheme.stress_exponent), float(1.0 / w_quintic(dx, h)))
-            if scheme.artificial_stress else None,
-            float(scheme.xsph_eps) if scheme.xsph else None,
-            (float(scheme.repulsion_strength * v_scale**2),
-             float(scheme.repulsion_cutoff_ratio * dx), float(scheme.repulsion_p1),
-             float(scheme.repulsion_p2)) if scheme.wall_repulsion else None,
-            float(0.5 * self.dt * scheme.transport_pressure * scheme.rest_density
-                  * self.sound_speed**2) if scheme.transport_velocity else None,
-            True if scheme.transport_velocity and scheme.drift_correction else None,
-            (float(scene.u_wall_bottom), float(scene.u_wall_top))
-            if (scene.wall_bottom or scene.wall_top) else None,
-            self._no_slip_surface(scene, scheme, dx),
-        )
-        self.geometry = (float(scene.lx), float(scene.ly), bool(scene.periodic_x),
-                         bool(scene.periodic_y), bool(scene.wall_bottom), bool(scene.wall_top),
-                         float(scene.u_wall_bottom), float(scene.u_wall_top))
-        ncx, ncy = grid_shape(scene.lx, scene.ly, r_list)
-        max_nbr = int(math.ceil(1.6 * math.pi * (r_list / dx) ** 2)) + 8
-        # fluid pairs once (about half the neighbours) in nbr; solid targets list all their
-        # fluid neighbours there, and a fluid particle's side list (solid neighbours,
-        # mirror images) can hold as many
-        self.grid = (float(r_list), int(ncx), int(ncy), np.zeros(ncx * ncy + 1, np.int64),
-                     np.zeros(n_total, np.int64), np.zeros(n_total, np.int64),
-                     np.zeros((n_total, max_nbr), np.int32), np.zeros(n_total, np.int32),
-                     np.zeros((n, max_nbr), np.int32), np.zeros((n, max_nbr), np.int8),
-                     np.zeros(n, np.int32), physics.scatter_buffer(n),
-                     physics.pair_weight_buffer(max_nbr))
-        self.guard = (int(scheme.check_every), float(scheme.max_density_deviation),
-                      float(scheme.max_mach * self.sound_speed))
+        self.fluid = Fluid(float(scheme.rest_density * dx * dx), float(h),
+                           float(scheme.viscosity), float(scheme.viscosity_softening * h * h),
+                           float(scene.body_force[0]), float(scene.body_force[1]))
+        self.eos = EquationOfState(float(scheme.rest_density), float(p0), float(scheme.gamma),
+                                   float(scheme.eps1 if scheme.artificial_stress else 0.0),
+                                   float(scheme.background_pressure * p0))
+        self.domain = Domain(float(scene.lx), float(scene.ly), bool(scene.periodic_x),
+                             bool(scene.periodic_y), bool(scene.wall_bottom),
+                             bool(scene.wall_top))
+        self.terms = scheme_terms(scene, scheme, self.dt, self.sound_speed, p0)
+        self.guard = Guard(int(scheme.check_every), float(scheme.max_density_deviation),
+                           float(scheme.max_mach * self.sound_speed),
+                           np.ascontiguousarray(scene.solid_raster, dtype=np.bool_),
+                           float(scene.raster_spacing))
         self._validate_output_times()
-
-    @staticmethod
-    def _no_slip_surface(scene, scheme, dx):
-        """The ``surface`` argument of ``physics.solid_boundary_values``: None for Adami's
-        no-slip or a scene without solid; else the distance raster, its spacing, the ratio
-        cap, the smallest fluid distance [m], the depth of each solid particle [m] (solids
-        never move, so once), room for the fluid distances of each step, and whether the
-        fit is quadratic (mode quadratic)."""
-        if scheme.no_slip == "adami" or scene.n_solid == 0:
-            return None
-        raster = np.ascontiguousarray(scene.surface_distance, dtype=np.float64)
-        spacing = float(scene.surface_spacing)
-        depth = np.maximum(-physics.surface_distances(
-            np.ascontiguousarray(scene.solid_positions, dtype=np.float64), raster, spacing), 0.0)
-        return (raster, spacing, float(scheme.no_slip_max_ratio),
-                float(scheme.no_slip_min_distance * dx), depth, np.zeros(scene.n_fluid),
-                scheme.no_slip == "quadratic")
 
     def _validate_output_times(self):
         dt_s = self.control.sample_interval
@@ -420,11 +341,69 @@ class Solver:
     def _raise(self, status, step, culprit, largest_dev=None):
         criterion, detail, remedy = _REMEDIES[status]
         if culprit >= 0:
-            pos, vel, rho = self.state[0], self.state[1], self.state[2]
+            pos, vel = self.particles.position, self.particles.velocity
             detail += (f" (particle {culprit} at x = ({pos[culprit, 0]:.4g}, "
                        f"{pos[culprit, 1]:.4g}) m, v = ({vel[culprit, 0]:.3g}, "
-                       f"{vel[culprit, 1]:.3g}) m/s, rho = {rho[culprit]:.6g} kg/m^3)")
+                       f"{vel[culprit, 1]:.3g}) m/s, rho = "
+                       f"{self.particles.density[culprit]:.6g} kg/m^3)")
         raise SimulationDiverged(criterion, step, step * self.dt, detail, remedy, largest_dev)
+
+    def rebuild_neighbours(self):
+        """Rebuild the Verlet lists from the current positions; return the longest list."""
+        return integrator.rebuild_neighbours(self.particles, self.scene.n_fluid, self.domain,
+                                             self.lists)
+
+    def compute_rates(self):
+        """Boundary values and rates at the current state (the lists must be current)."""
+        integrator.compute_rates(self.particles, self.scene.n_fluid, self.fluid, self.eos,
+                                 self.domain, self.lists, self.terms)
+
+    def advance(self, steps):
+        """Advance ``steps`` steps in Numba; return the :class:`integrator.Chunk`."""
+        return integrator.advance(
+            steps, self.dt, self.particles, self.scene.n_fluid, self.fluid, self.eos,
+            self.domain, self.lists, self.terms, self.guard, self.skin,
+            float(self.scene.spacing) if self.scheme.sort_by_cell else 0.0)
+
+    def _start(self):
+        """First list build and rates; a clumped initial state is refused before any step."""
+        if self.rebuild_neighbours() > integrator.list_capacity(self.lists):
+            # the pair loops would read past the lists' rows
+            self._raise(integrator.STATUS_NEIGHBOUR_OVERFLOW, 0, -1)
+        self.compute_rates()
+
+    def _total_steps(self):
+        ctl = self.control
+        if ctl.stop == "steps":
+            return ctl.steps
+        if ctl.stop == "time":
+            return int(round(ctl.end_time / self.dt))
+        return int(math.ceil(ctl.max_time / self.dt))
+
+    def _log_start(self):
+        limits = self.dt_limits
+        binding = (min(limits, key=limits.get) if self.scheme.time_step_mode == "auto"
+                   else "fixed")
+        log.info("%s: %d particles, dt = %.4g s (%s-limited; limits %s), c_s = %.4g m/s, "
+                 "stop = %s", self.scene.name, self.scene.n_fluid, self.dt, binding,
+                 ", ".join(f"{k} {v:.3g}" for k, v in limits.items()), self.sound_speed,
+                 self.control.stop)
+
+    def _log_progress(self, step, total_steps, elapsed, detector):
+        ctl = self.control
+        rate = step / elapsed
+        left = total_steps - step
+        if ctl.stop == "steady":
+            more = detector.time_to_steady() + ctl.steady_consecutive * ctl.sample_interval
+            left = min(left, more / self.dt)
+        log.info("step %d/%d  t = %.4f s  %.0f steps/s  remaining change %.2e  ETA %.1f s",
+                 step, total_steps, step * self.dt, rate, detector.remaining[-1], left / rate)
+
+    def _snapshot(self):
+        n = self.scene.n_fluid
+        return {"positions": self.particles.position[:n].copy(),
+                "velocities": self.particles.velocity[:n].copy(),
+                "densities": self.particles.density[:n].copy()}
 
     def run(self, until=None):
         """Run to the stop criterion; return a :class:`RunResult`. Raises on divergence.
@@ -432,80 +411,52 @@ class Solver:
         ``until``, for a run with stop "time" or "steps": a function of the history so far
         (``{"time", "mean_u", "remaining"}``, one entry per sample) called after each
         sample; the run stops early when it returns True (e.g. once a time average is
-        known well enough, :func:`sphcore.porous.porous_flow`).
+        known well enough).
         """
         ctl, n = self.control, self.scene.n_fluid
         if until is not None and ctl.stop == "steady":
             raise ValueError("Solver.run: until is not allowed with stop = 'steady' (the "
                              "steady test decides when that run ends); allowed: stop = "
                              "'time' or 'steps'")
-        state = self.state
-        pos, vel, rho = state[0], state[1], state[2]
-        largest = integrator.rebuild_neighbours(pos, state[11], n, self.n_total, self.geometry,
-                                                self.grid)
-        if largest > integrator.list_capacity(self.grid):
-            # the pair loops would read past the lists' rows: refuse the initial state
-            # as advance refuses a clumped state later
-            self._raise(integrator.STATUS_NEIGHBOUR_OVERFLOW, 0, -1)
-        integrator.compute_rates(state, n, self.n_total, self.physics, self.geometry,
-                                 self.grid)
-        if ctl.stop == "steps":
-            total_steps = ctl.steps
-        elif ctl.stop == "time":
-            total_steps = int(round(ctl.end_time / self.dt))
-        else:
-            total_steps = int(math.ceil(ctl.max_time / self.dt))
+        self._start()
+        total_steps = self._total_steps()
         detector = SteadyDetector(ctl.steady_tolerance, ctl.steady_consecutive,
                                   ctl.steady_window)
         out_steps = {int(round(t / self.dt)): t for t in ctl.output_times}
-        snapshots, history = {}, {"time": [0.0], "mean_u": [float(vel[:n, 0].mean())],
+        snapshots, history = {}, {"time": [0.0],
+                                  "mean_u": [float(self.particles.velocity[:n, 0].mean())],
                                   "remaining": [math.inf]}
-        step, rebuilds, largest_dev, steady, steady_time = 0, 0, 0.0, False, None
+        tally = {"step": 0, "rebuilds": 0, "largest_dev": 0.0, "steady_time": None}
         start = last_log = time.perf_counter()
-        log.info("%s: %d particles, dt = %.4g s (%s-limited; limits %s), c_s = %.4g m/s, "
-                 "stop = %s", self.scene.name, n, self.dt,
-                 min(self.dt_limits, key=self.dt_limits.get) if self.scheme.time_step_mode
-                 == "auto" else "fixed",
-                 ", ".join(f"{k} {v:.3g}" for k, v in self.dt_limits.items()),
-                 self.sound_speed, ctl.stop)
-        while step < total_steps:
-            chunk = min(self.steps_per_sample, total_steps - step)
-            status, done, dev, nreb, culprit, mean_u = integrator.advance(
-                chunk, self.dt, state, n, self.n_total, self.physics, self.geometry,
-                self.grid, self.skin, self.guard, self.solid_raster,
-                float(self.scene.raster_spacing),
-                float(self.scene.spacing) if self.scheme.sort_by_cell else 0.0)
-            step += done
-            rebuilds += nreb
-            largest_dev = max(largest_dev, dev)
-            if status != integrator.STATUS_OK:
-                self._raise(status, step, culprit, largest_dev)
+        self._log_start()
+        while tally["step"] < total_steps:
+            chunk = self.advance(min(self.steps_per_sample, total_steps - tally["step"]))
+            step = tally["step"] = tally["step"] + chunk.steps
+            tally["rebuilds"] += chunk.rebuilds
+            tally["largest_dev"] = max(tally["largest_dev"], chunk.max_density_deviation)
+            if chunk.status != integrator.STATUS_OK:
+                self._raise(chunk.status, step, chunk.culprit, tally["largest_dev"])
             t = step * self.dt
-            steady_now = detector.add(mean_u, t - 0.5 * done * self.dt, t)
+            steady_now = detector.add(chunk.mean_u, t - 0.5 * chunk.steps * self.dt, t)
             history["time"].append(t)
-            history["mean_u"].append(mean_u)
+            history["mean_u"].append(chunk.mean_u)
             history["remaining"].append(detector.remaining[-1])
             if step in out_steps:
-                snapshots[out_steps[step]] = {"positions": pos[:n].copy(),
-                                              "velocities": vel[:n].copy(),
-                                              "densities": rho[:n].copy()}
+                snapshots[out_steps[step]] = self._snapshot()
             now = time.perf_counter()
             if now - last_log >= ctl.progress_interval or step >= total_steps:
-                rate = step / (now - start)
-                left = total_steps - step
-                if ctl.stop == "steady":
-                    more = detector.time_to_steady() + ctl.steady_consecutive * ctl.sample_interval
-                    left = min(left, more / self.dt)
-                log.info("step %d/%d  t = %.4f s  %.0f steps/s  remaining change %.2e  "
-                         "ETA %.1f s", step, total_steps, t, rate, detector.remaining[-1],
-                         left / rate)
+                self._log_progress(step, total_steps, now - start, detector)
                 last_log = now
             if ctl.stop == "steady" and steady_now and step >= max(out_steps, default=0):
-                steady, steady_time = True, t
+                tally["steady_time"] = t
                 break
             if until is not None and until(history):
                 break
-        wall = time.perf_counter() - start
+        return self._finish(tally, time.perf_counter() - start, detector, snapshots, history)
+
+    def _finish(self, tally, wall, detector, snapshots, history):
+        ctl, n, step = self.control, self.scene.n_fluid, tally["step"]
+        steady = tally["steady_time"] is not None
         if ctl.stop == "steady" and not steady:
             raise NotSteady(
                 f"{self.scene.name}: not steady after run_control.max_time = {ctl.max_time} s "
@@ -514,15 +465,16 @@ class Solver:
                 f"{ctl.steady_tolerance}; raise max_time or check the run")
         log.info("%s: %d steps in %.2f s (%.0f steps/s, %.3g particle-steps/s), %d list "
                  "rebuilds, max |rho/rho0 - 1| = %.3g", self.scene.name, step, wall,
-                 step / wall, n * step / wall, rebuilds, largest_dev)
-        return RunResult(snapshots=snapshots, positions=pos[:n].copy(),
-                         velocities=vel[:n].copy(), densities=rho[:n].copy(),
+                 step / wall, n * step / wall, tally["rebuilds"], tally["largest_dev"])
+        final = self._snapshot()
+        return RunResult(snapshots=snapshots, positions=final["positions"],
+                         velocities=final["velocities"], densities=final["densities"],
                          time=step * self.dt, steps=step, dt=self.dt,
                          sound_speed=self.sound_speed, dt_limits=self.dt_limits,
-                         steady=steady, steady_time=steady_time,
+                         steady=steady, steady_time=tally["steady_time"],
                          steady_remaining=detector.remaining[-1], wall_s=wall,
-                         max_density_deviation=largest_dev, list_rebuilds=rebuilds,
-                         history=history)
+                         max_density_deviation=tally["largest_dev"],
+                         list_rebuilds=tally["rebuilds"], history=history)
 
 
 def run(scene, scheme, control):
@@ -539,12 +491,6 @@ def jit_warmup(*schemes, scenes=("channel", "cell")):
     (see ``physics.fluid_rates``), so a job passes the scheme and scene kind it runs: then
     the run's wall time holds no compilation.
     """
-    from .scenes import poiseuille_channel
-
-    from porescale.geometry import cylinder_cell
-
-    from .porous import porous_cell
-
     makers = {"channel": lambda: poiseuille_channel(12, 1.0e-3, 0.02, 1.0e-6),
               "cell": lambda: porous_cell(cylinder_cell(0.5e-3), 12, 0.2, 1.0e-6, 1.1)}
     unknown = [kind for kind in scenes if kind not in makers]

@@ -31,11 +31,7 @@ def study_scheme(config, **overrides):
 
 def rates(solver):
     """(acceleration, density rate, drift velocity) of a prepared solver's initial state."""
-    from sphcore import integrator
-
-    st = solver.state
-    integrator.rebuild_neighbours(st[0], st[11], solver.scene.n_fluid, solver.n_total,
-                                  solver.geometry, solver.grid)
-    integrator.compute_rates(st, solver.scene.n_fluid, solver.n_total, solver.physics,
-                             solver.geometry, solver.grid)
-    return st[3], st[4], st[5]
+    solver.rebuild_neighbours()
+    solver.compute_rates()
+    p = solver.particles
+    return p.acceleration, p.density_rate, p.drift

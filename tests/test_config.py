@@ -66,10 +66,6 @@ def test_semantic_checks(config):
         "resolutions", [48]))
     assert "cells.sph.smoothing_check.resolutions contains 48" in msg
     assert "cells.sph.resolutions" in msg
-    msg = _bad(config, lambda c: c["schemes"]["paper"].__setitem__(
-        "transport_velocity", {"drift_correction": True}))
-    assert "schemes.paper: transport_velocity.drift_correction = true" in msg
-    assert "enabled = false" in msg
     msg = _bad(config, lambda c: c["media"].__setitem__("min_average_time", 0.5))
     assert "media.min_average_time = 0.5" in msg and "media.average_time = 0.3" in msg
 

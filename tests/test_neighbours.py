@@ -2,26 +2,27 @@ import numpy as np
 import pytest
 
 from sphcore import neighbours as nb
+from sphcore.state import Domain, allocate_lists
+
+
+def _lists(pos, n_fluid, domain, radius):
+    """Verlet lists of all particles in ``pos`` (the first n_fluid fluid), rows of 200."""
+    ncx, ncy = nb.grid_shape(domain.lx, domain.ly, radius)
+    lists = allocate_lists(radius, ncx, ncy, n_fluid, pos.shape[0], 200)
+    nb.bin_particles(pos, domain, lists)
+    largest = nb.build_verlet_list(pos, n_fluid, domain, lists)
+    assert largest <= 200
+    return lists
 
 
 def _verlet_pairs(pos, lx, ly, px, py, wb, wt, radius):
     n = pos.shape[0]
-    ncx, ncy = nb.grid_shape(lx, ly, radius)
-    cell_start = np.zeros(ncx * ncy + 1, np.int64)
-    cell_particles = np.zeros(n, np.int64)
-    nb.bin_particles(pos, lx, ly, ncx, ncy, cell_start, cell_particles, np.zeros(n, np.int64))
-    nbr = np.zeros((n, 200), np.int32)
-    cnt = np.zeros(n, np.int32)
-    side = np.zeros((n, 200), np.int32)
-    img = np.zeros((n, 200), np.int8)
-    side_cnt = np.zeros(n, np.int32)
-    largest = nb.build_verlet_list(pos, n, n, lx, ly, px, py, wb, wt, radius, ncx, ncy,
-                                   cell_start, cell_particles, nbr, cnt, side, img, side_cnt)
-    assert largest <= 200
+    lists = _lists(pos, n, Domain(lx, ly, px, py, wb, wt), radius)
+    nbr, cnt, img, side_cnt = lists.pairs, lists.pair_count, lists.side_image, lists.side_count
     # each fluid pair once, from its smaller index; the side lists hold images only here
     assert all(nbr[i, k] > i for i in range(n) for k in range(cnt[i]))
     assert all(img[i, k] != nb.IMAGE_REAL for i in range(n) for k in range(side_cnt[i]))
-    pairs = nb.full_pairs(n, n, nbr, cnt, side, img, side_cnt)
+    pairs = nb.full_pairs(n, lists)
     assert len(pairs) == 2 * cnt.sum() + side_cnt.sum(), "a pair was listed twice"
     return pairs
 
@@ -60,21 +61,14 @@ def test_verlet_lists_with_solid_particles():
     rng = np.random.default_rng(3)
     n, n_fluid, radius = 300, 200, 0.13
     pos = rng.uniform(0, 1.0, size=(n, 2))
-    ncx, ncy = nb.grid_shape(1.0, 1.0, radius)
-    cell_start = np.zeros(ncx * ncy + 1, np.int64)
-    cell_particles = np.zeros(n, np.int64)
-    nb.bin_particles(pos, 1.0, 1.0, ncx, ncy, cell_start, cell_particles, np.zeros(n, np.int64))
-    nbr, cnt = np.zeros((n, 200), np.int32), np.zeros(n, np.int32)
-    side, img = np.zeros((n_fluid, 200), np.int32), np.zeros((n_fluid, 200), np.int8)
-    side_cnt = np.zeros(n_fluid, np.int32)
-    nb.build_verlet_list(pos, n_fluid, n, 1.0, 1.0, True, True, False, False, radius, ncx, ncy,
-                         cell_start, cell_particles, nbr, cnt, side, img, side_cnt)
+    lists = _lists(pos, n_fluid, Domain(1.0, 1.0, True, True, False, False), radius)
+    nbr, cnt, side, side_cnt = lists.pairs, lists.pair_count, lists.side, lists.side_count
     assert all(side[i, k] >= n_fluid for i in range(n_fluid) for k in range(side_cnt[i]))
     assert all(nbr[w, k] < n_fluid for w in range(n_fluid, n) for k in range(cnt[w]))
     want = {(i, j, m) for i, j, m in nb.brute_force_pairs(pos, n, 1.0, 1.0, True, True, False,
                                                            False, radius)
             if i < n_fluid or j < n_fluid}
-    assert nb.full_pairs(n_fluid, n, nbr, cnt, side, img, side_cnt) == want
+    assert nb.full_pairs(n_fluid, lists) == want
 
 
 def test_min_image_and_mirror():

@@ -4,9 +4,10 @@ import numpy as np
 import pytest
 
 from porescale.geometry import cylinder_cell, square_cell
-from sphcore import integrator, scenes
-from sphcore.porous import porous_cell, porous_flow, warm_start
 from conftest import rates, study_scheme
+from porescale.averaging import porous_flow
+from sphcore import scenes
+from sphcore.porous import porous_cell
 from sphcore.simulation import Control, Solver
 
 
@@ -43,20 +44,15 @@ def test_continuity_sees_solid_particles_at_rest(config):
     scene = porous_cell(cylinder_cell(0.5e-3), 24, 0.2, 1e-6, 1.1)
     solver = Solver(scene, _scheme(config, density="continuity"),
                     Control(stop="steps", steps=1, sample_interval=1e-3))
-    n = scene.n_fluid
-    st = solver.state
-    integrator.rebuild_neighbours(st[0], st[11], n, solver.n_total, solver.geometry,
-                                  solver.grid)
-    from sphcore.physics import fluid_rates
+    from sphcore.rates import fluid_rates
 
-    st[1][n:] = np.random.default_rng(1).normal(size=(solver.n_total - n, 2))
-    (mass, h, nu, eta2, bx, by, _, _, _, _, _, continuity, stress, xsph_eps, repulsion,
-     transport_coef, drift_correction, mirror_walls, _) = solver.physics
-    fluid_rates(st[0], st[1], st[2], st[10], n, mass, h, nu, eta2, bx, by,
-                *solver.geometry[:6], continuity, stress, xsph_eps, repulsion,
-                transport_coef, drift_correction, mirror_walls, *solver.grid[6:12],
-                st[3], st[4], st[5])
-    assert np.abs(st[4][:n]).max() == 0.0
+    n = scene.n_fluid
+    solver.rebuild_neighbours()
+    solver.compute_rates()
+    p = solver.particles
+    p.velocity_predicted[n:] = np.random.default_rng(1).normal(size=(solver.n_total - n, 2))
+    fluid_rates(p, solver.fluid, solver.domain, solver.lists, solver.terms)
+    assert np.abs(p.density_rate[:n]).max() == 0.0
 
 
 CELLS = {"square": lambda: square_cell(0.5e-3), "cylinder": lambda: cylinder_cell(0.564e-3)}
@@ -121,7 +117,7 @@ def test_coarse_cell_permeability_and_profiles_close_to_fem(config, name):
 
 def test_mean_standard_error_of_white_and_correlated_noise():
     # ensembles of synthetic series against the spread of their own means
-    from sphcore.porous import mean_standard_error
+    from porescale.averaging import mean_standard_error
 
     rng = np.random.default_rng(0)
     for rho, n, lo, hi in ((0.0, 40, 0.9, 1.15), (0.5, 40, 0.85, 1.1), (0.5, 10, 0.7, 1.0)):
@@ -177,30 +173,6 @@ def test_mean_velocity_is_linear_in_the_body_force(config):
         record, _, _, _ = porous_flow(scene, geometry, scheme, control, 0.1, 3, 1)
         u.append(record["u_superficial"])
     assert 1.95 < u[1] / u[0] < 2.005
-
-
-def test_warm_start_reaches_the_cold_steady_state(config):
-    # the Darcy sweep's warm start (media.warm_start): b = 0.4 from the steady state of
-    # b = 0.2 with velocities doubled reaches the cold start's mean velocity within the
-    # particle noise (scatter ~0.5% at 24 across). It is not sooner: the steady test needs
-    # its 20-sample window (0.2 s) from any start, and cold runs at these forces are steady
-    # at 0.22 s. Measured here: cold 0.22 s; warm 0.22 s before the pair-loop and time-step
-    # changes of 2026-12-13, 0.29 s after. The warm start saves nothing; off by default
-    geometry = square_cell(0.5e-3)
-    scheme = _scheme(config)
-    control = Control(stop="steady", steady_tolerance=1e-2, max_time=1.0, sample_interval=0.01)
-    runs = {}
-    for label, b, start in (("low", 0.2, None), ("cold", 0.4, None), ("warm", 0.4, "low")):
-        scene = porous_cell(geometry, 24, b, scheme.viscosity, scheme.smoothing_length_ratio)
-        if start:
-            prev = runs[start][1]
-            warm_start(scene, prev.positions, prev.velocities, b / 0.2)
-        runs[label] = porous_flow(scene, geometry, scheme, control, 0.1, 3, 1)[:3:2]
-    cold, warm = runs["cold"][0], runs["warm"][0]
-    assert abs(warm["u_superficial"] / cold["u_superficial"] - 1.0) < 1e-2
-    with pytest.raises(ValueError, match="same medium and resolution"):
-        warm_start(porous_cell(geometry, 16, 0.2, scheme.viscosity, 1.1),
-                   runs["low"][1].positions, runs["low"][1].velocities, 2.0)
 
 
 @pytest.mark.slow
@@ -275,59 +247,64 @@ def test_surface_distance_wrapped_by_its_reach_equals_the_tiled_one_within_it():
 
 
 def _solid_values(config, scene, mode):
-    """u_x of the solid particles from the fluid's velocities, no-slip ``mode``."""
-    from sphcore.physics import fluid_surface_distances, solid_boundary_values
+    """u_x of the solid particles from the fluid's velocities, no-slip ``mode`` (adami,
+    quadratic, or linear: the linear extrapolation to the true surface alone, the value
+    the quadratic fit starts from)."""
+    from sphcore import boundaries
+    from sphcore.kernel import norm_2d
 
-    solver = Solver(scene, _scheme(config, no_slip=mode),
+    solver = Solver(scene, _scheme(config, no_slip="adami" if mode == "adami" else "quadratic"),
                     Control(stop="steps", steps=1, sample_interval=1e-3))
-    st, n = solver.state, scene.n_fluid
-    integrator.rebuild_neighbours(st[0], st[11], n, solver.n_total, solver.geometry,
-                                  solver.grid)
-    ph, g = solver.physics, solver.geometry
-    fluid_surface_distances(st[0], n, ph[-1], solver.grid[10])
-    solid_boundary_values(st[0], st[1], st[2], st[10], n, solver.n_total, ph[1], ph[4],
-                          ph[5], ph[6], ph[7], ph[8], ph[9], ph[10], g[0], g[1], g[2],
-                          g[3], solver.grid[6], solver.grid[7], ph[-1])
-    return st[1][n:, 0].copy()
+    solver.rebuild_neighbours()
+    solver.compute_rates()
+    p, n = solver.particles, scene.n_fluid
+    if mode != "linear":
+        return p.velocity[n:, 0].copy()
+    surface, h = solver.terms.surface_no_slip, solver.smoothing_length
+    return np.array([boundaries.linear_no_slip(
+        boundaries.shepard_sums(p, w, n, solver.fluid, solver.domain, solver.lists, surface,
+                                1.0 / h, norm_2d(h)), w - n, surface)[0]
+        for w in range(n, solver.n_total)])
 
 
 def test_surface_distances_are_looked_up_at_every_fluid_neighbour_of_the_solid_only(config):
     # the no-slip reads the fluid's surface distances at the fluid neighbours of solid
     # particles: those get the raster value, and the fluid with no solid neighbour (most of
     # it) is skipped
-    from sphcore.physics import fluid_surface_distances, surface_distances
+    from sphcore.boundaries import fluid_surface_distances, surface_distances
 
     scene = porous_cell(cylinder_cell(0.564e-3), 32, 0.2, 1e-6, 1.1)
     solver = Solver(scene, _scheme(config, no_slip="quadratic"),
                     Control(stop="steps", steps=1, sample_interval=1e-3))
-    st, n = solver.state, scene.n_fluid
-    integrator.rebuild_neighbours(st[0], st[11], n, solver.n_total, solver.geometry,
-                                  solver.grid)
-    surface = solver.physics[-1]
-    surface[5][:] = np.nan
-    fluid_surface_distances(st[0], n, surface, solver.grid[10])
-    nbr, nbr_count = solver.grid[6], solver.grid[7]
-    read = np.unique(np.concatenate([nbr[w, :nbr_count[w]]
+    n, pos = scene.n_fluid, solver.particles.position
+    solver.rebuild_neighbours()
+    surface, lists = solver.terms.surface_no_slip, solver.lists
+    surface.fluid_distance[:] = np.nan
+    fluid_surface_distances(pos, lists.side_count, surface)
+    read = np.unique(np.concatenate([lists.pairs[w, :lists.pair_count[w]]
                                      for w in range(n, solver.n_total)]))
     assert read.size > 0 and read.max() < n
-    expected = np.maximum(surface_distances(st[0][read], surface[0], surface[1]), surface[3])
-    np.testing.assert_array_equal(surface[5][read], expected)
-    skipped = np.isnan(surface[5])
+    expected = np.maximum(surface_distances(pos[read], surface.distance, surface.spacing),
+                          surface.min_distance)
+    np.testing.assert_array_equal(surface.fluid_distance[read], expected)
+    skipped = np.isnan(surface.fluid_distance)
     assert skipped.mean() > 0.5
     assert not np.isin(np.flatnonzero(skipped), read).any()
 
 
-def test_distance_no_slip_extrapolates_a_linear_wall_profile_exactly(config):
+def test_surface_no_slip_extrapolates_a_linear_wall_profile_exactly(config):
     # u_x = a d (d: distance from the nearest face of the square) is linear in the wall
-    # distance near the middle of a face; the distance-aware no-slip extrapolates it to
-    # every solid particle there exactly, Adami's value (minus the Shepard average) does not
+    # distance near the middle of a face; the no-slip extrapolated to the true surface
+    # (linearly, and by the quadratic fit) gives it at every solid particle there exactly,
+    # Adami's value (minus the Shepard average) does not
     geometry = square_cell(0.5e-3)
     scene = porous_cell(geometry, 32, 0.2, 1e-6, 1.1)
     dx = scene.spacing
     a = 10.0                                      # [1/s]
     d_fluid = geometry.distance_to_solid(scene.positions[:, 0], scene.positions[:, 1])
     scene.velocities[:, 0] = a * d_fluid
-    result = {mode: _solid_values(config, scene, mode) for mode in ("adami", "distance")}
+    result = {mode: _solid_values(config, scene, mode)
+              for mode in ("adami", "linear", "quadratic")}
     sx, sy = scene.solid_positions[:, 0], scene.solid_positions[:, 1]
     depth = -geometry.distance_to_solid(sx, sy)
     # solid particles under the middle third of the faces x = 0.25 mm and x = 0.75 mm, whose
@@ -335,7 +312,8 @@ def test_distance_no_slip_extrapolates_a_linear_wall_profile_exactly(config):
     face = (np.abs(sy - 0.5e-3) < 0.08e-3) & (np.abs(np.abs(sx - 0.5e-3) - 0.25e-3) < 3.3 * dx)
     assert face.sum() >= 12
     expected = -a * depth[face]
-    assert np.abs(result["distance"][face] - expected).max() < 1e-9 * a * dx
+    assert np.abs(result["linear"][face] - expected).max() < 1e-9 * a * dx
+    assert np.abs(result["quadratic"][face] - expected).max() < 1e-9 * a * dx
     # Adami's value is off by the difference between the particle's depth and the mean
     # fluid distance: a large error for the first layers
     assert np.abs(result["adami"][face] - expected).max() > 0.3 * a * dx
@@ -362,7 +340,7 @@ def test_quadratic_no_slip_extrapolates_a_parabolic_wall_profile_exactly(config)
     assert face.sum() >= 12
     expected = -a * depth[face] + c * depth[face]**2
     quadratic = _solid_values(config, scene, "quadratic")[face]
-    linear = _solid_values(config, scene, "distance")[face]
+    linear = _solid_values(config, scene, "linear")[face]
     first = depth[face] < dx
     assert first.sum() >= 6
     assert np.abs(quadratic - expected)[first].max() < 1e-9 * a * dx
@@ -428,49 +406,3 @@ def test_disordered_particles_do_not_raise_the_effective_viscosity(config):
     disordered = _shear_wave_viscosity(config, glass, n, side, 1e-3) / nu - 1.0
     assert -0.008 < on_lattice < -0.004           # the kernel's smoothing error, O((k h)^2)
     assert on_lattice - 0.005 < disordered < on_lattice
-
-
-def test_drift_correction_is_adamis_momentum_term_and_conserves_momentum(config):
-    # Adami et al. (2013)'s term for the particles' drift dv off the material velocity,
-    # m (A_i + A_j) / (rho_i rho_j) . grad_i W with A = rho v (x) dv, against a direct
-    # pairwise sum over a shaken periodic box with random velocities and drifts
-    from sphcore.kernel import norm_2d, w_dw_quintic
-
-    n, side = 12, 1e-3
-    box = scenes.periodic_box(n, side)
-    dx = box.spacing
-    rng = np.random.default_rng(3)
-    box.positions[:] = np.mod(box.positions + rng.uniform(-0.2, 0.2, box.positions.shape)
-                              * dx, side)
-    box.velocities[:] = rng.normal(0.0, 1e-3, box.positions.shape)
-    drift = rng.normal(0.0, 1e-4, box.positions.shape)
-    acc = {}
-    for on in (False, True):
-        scheme = _scheme(config, drift_correction=on, xsph=False, sort_by_cell=False,
-                         sound_speed=0.05)
-        solver = Solver(box, scheme, Control(stop="steps", steps=1, sample_interval=1e-3))
-        assert solver.physics[16] is (True if on else None)
-        solver.state[5][:n * n] = drift      # the drift the particles moved with
-        st = solver.state
-        integrator.rebuild_neighbours(st[0], st[11], n * n, solver.n_total, solver.geometry,
-                                      solver.grid)
-        integrator.compute_rates(st, n * n, solver.n_total, solver.physics,
-                                 solver.geometry, solver.grid)
-        acc[on] = st[3][:n * n].copy()
-    rho = solver.state[2][:n * n].copy()      # summation density of the shaken box
-    mass, h = solver.physics[0], solver.physics[1]
-    expected = np.zeros_like(drift)
-    x, v = box.positions, box.velocities
-    for i in range(n * n):
-        d = x[i] - x
-        d -= side * np.round(d / side)
-        r = np.hypot(d[:, 0], d[:, 1])
-        for j in np.nonzero((r > 0) & (r < 3.0 * h))[0]:
-            _, dwdr = w_dw_quintic(r[j], 1.0 / h, norm_2d(h))
-            g = dwdr * d[j] / r[j]
-            expected[i] += mass / (rho[i] * rho[j]) * (
-                rho[i] * v[i] * (drift[i] @ g) + rho[j] * v[j] * (drift[j] @ g))
-    added = acc[True] - acc[False]
-    assert np.abs(added - expected).max() < 1e-9 * np.abs(expected).max()
-    # pairwise antisymmetric: no net momentum from it
-    assert abs(added.sum(axis=0)).max() < 1e-12 * np.abs(added).sum()

@@ -2,11 +2,12 @@
 import numpy as np
 import pytest
 
-from sphcore import scenes, validation
+from porescale import validation
+from sphcore import scenes
 from sphcore.boundaries import ghost_velocity, lennard_jones
 from sphcore.neighbours import IMAGE_BOTTOM, IMAGE_TOP, image_y
-from sphcore.simulation import (Control, SimulationDiverged, Solver, SteadyDetector,
-                                fit_relaxation, jit_warmup)
+from sphcore.simulation import Control, SimulationDiverged, Solver, jit_warmup
+from sphcore.steady import SteadyDetector, fit_relaxation
 from porescale.config import scheme as scheme_config
 from conftest import rates, study_scheme
 
@@ -100,11 +101,13 @@ def test_pair_loop_equals_a_direct_sum_over_all_pairs(config):
                      density="continuity")
     solver = Solver(scene, scheme, Control(stop="steps", steps=1, sample_interval=1e-3))
     n = scene.n_fluid
-    solver.state[2][:] = 1000.0 * (1.0 + rng.uniform(-0.01, 0.01, n))
+    solver.particles.density[:] = 1000.0 * (1.0 + rng.uniform(-0.01, 0.01, n))
     acc, drho, drift = (a.copy() for a in rates(solver))
-    (mass, h, nu, eta2, bx, by, _, _, _, _, _, _, stress, xsph_eps, _, tcoef, _, _,
-     _) = solver.physics
-    pos, vel, rho, prs = (solver.state[k] for k in (0, 1, 2, 10))
+    f, terms, p = solver.fluid, solver.terms, solver.particles
+    mass, h, nu, eta2 = f.mass, f.smoothing_length, f.viscosity, f.viscosity_softening
+    bx, by, stress = f.body_force_x, f.body_force_y, terms.artificial_stress
+    xsph_eps, tcoef = terms.xsph, terms.transport_velocity
+    pos, vel, rho, prs = p.position, p.velocity, p.density, p.pressure_terms
     d = pos[:, None, :] - pos[None, :, :]
     d -= 1e-3 * np.round(d / 1e-3)
     r = np.hypot(d[..., 0], d[..., 1])
@@ -116,8 +119,8 @@ def test_pair_loop_equals_a_direct_sum_over_all_pairs(config):
     p, p_rho2, rcoef = prs[:, 0], prs[:, 1], prs[:, 2]
     pterm = p_rho2[:, None] + p_rho2[None, :]
     both = (p[:, None] > 0) & (p[None, :] > 0)
-    rij = np.where(both, stress[0] * pterm, rcoef[:, None] + rcoef[None, :])
-    pterm = pterm + rij * (w * stress[2]) ** stress[1]
+    rij = np.where(both, stress.eps2 * pterm, rcoef[:, None] + rcoef[None, :])
+    pterm = pterm + rij * (w * stress.inverse_reference_weight) ** stress.exponent
     finite_r = np.where(np.isfinite(r), r, 0.0)
     visc = mass * nu * (1 / rho[:, None] + 1 / rho[None, :]) * finite_r * dw / (finite_r**2
                                                                                 + eta2)
@@ -157,8 +160,8 @@ def test_summation_density_equals_a_direct_sum_over_all_particles(config, scene_
                     Control(stop="steps", steps=1, sample_interval=1e-3))
     rates(solver)
     n = scene.n_fluid
-    h, mass = solver.smoothing_length, solver.physics[0]
-    pos = solver.state[0]
+    h, mass = solver.smoothing_length, solver.fluid.mass
+    pos = solver.particles.position
     sources = [pos]
     if scene_kind == "channel":
         sources += [pos * [1, -1], pos * [1, -1] + [0, 2 * scene.ly]]
@@ -170,7 +173,7 @@ def test_summation_density_equals_a_direct_sum_over_all_particles(config, scene_
             d[..., 1] -= scene.ly * np.round(d[..., 1] / scene.ly)
         r = np.hypot(d[..., 0], d[..., 1])
         want += mass * np.vectorize(lambda q: w_quintic(q, h))(r).sum(axis=1)
-    got = solver.state[2][:n]
+    got = solver.particles.density[:n]
     assert scene.n_solid > 0 if scene_kind == "cell" else scene.n_solid == 0
     assert np.abs(got - want).max() < 1e-12 * want.max()
 
@@ -405,6 +408,7 @@ def test_lattice_cell_sort_restores_the_lattice_order(offset):
     # offset 0, as image media place them) come back in the lattice's own x-major order,
     # and every per-particle array moves with its particle
     from sphcore.integrator import sort_by_lattice_cell
+    from sphcore.state import Domain, Particles
 
     n, dx = 12, 1e-3 / 12
     points = scenes.lattice(n, n, dx, offset)
@@ -414,22 +418,26 @@ def test_lattice_cell_sort_restores_the_lattice_order(offset):
     def vectors(scale):
         return np.ascontiguousarray(points[order] * scale)
 
-    # (pos, vel, rho, acc, drho, xsph, vel_pred, rho_pred, acc_old, drho_old, prs,
-    # pos_at_build), each filled with a function of its particle's lattice index
-    state = (vectors(1.0), vectors(2.0), index[order].copy(), vectors(3.0),
-             -index[order], vectors(4.0), vectors(5.0), 2.0 * index[order], vectors(6.0),
-             3.0 * index[order], np.repeat(index[order, None], 5, axis=1), vectors(7.0))
-    sort_by_lattice_cell(state, n * n, 1e-3, 1e-3, dx)
-    assert np.array_equal(state[0], points)
-    for k, scale in ((1, 2.0), (3, 3.0), (5, 4.0), (6, 5.0), (8, 6.0), (11, 7.0)):
-        assert np.array_equal(state[k], points * scale), k
-    for k, scale in ((2, 1.0), (4, -1.0), (7, 2.0), (9, 3.0)):
-        assert np.array_equal(state[k], index * scale), k
-    assert np.array_equal(state[10], np.repeat(index[:, None], 5, axis=1))
+    # every array filled with a function of its particle's lattice index
+    vector_scales = {"position": 1.0, "velocity": 2.0, "acceleration": 3.0, "drift": 4.0,
+                     "velocity_predicted": 5.0, "acceleration_old": 6.0,
+                     "position_at_build": 7.0}
+    scalar_scales = {"density": 1.0, "density_rate": -1.0, "density_predicted": 2.0,
+                     "density_rate_old": 3.0}
+    particles = Particles(
+        **{name: vectors(scale) for name, scale in vector_scales.items()},
+        **{name: scale * index[order] for name, scale in scalar_scales.items()},
+        pressure_terms=np.repeat(index[order, None], 5, axis=1))
+    sort_by_lattice_cell(particles, n * n, Domain(1e-3, 1e-3, True, True, False, False), dx)
+    for name, scale in vector_scales.items():
+        assert np.array_equal(getattr(particles, name), points * scale), name
+    for name, scale in scalar_scales.items():
+        assert np.array_equal(getattr(particles, name), index * scale), name
+    assert np.array_equal(particles.pressure_terms, np.repeat(index[:, None], 5, axis=1))
 
 
 def test_stability_run_classifies_stable_and_unstable(config):
-    from sphcore.stability import run_case
+    from porescale.stability import run_case
 
     sph = scheme_config(config, config["study_scheme"])
     ok = run_case("time_step_factor", 1.0, 16, 1e-3, config["fluid"], sph, 0.05, 0.05)
@@ -466,7 +474,8 @@ def test_fixed_time_step_beyond_the_stable_region_is_refused(config):
 
 def test_shepard_line_interpolation_is_exact_for_uniform_flow():
     from porescale.geometry import cylinder_cell
-    from sphcore.porous import interpolate_velocity, porous_cell
+    from porescale.averaging import interpolate_velocity
+    from sphcore.porous import porous_cell
 
     geom = cylinder_cell(0.5e-3)
     scene = porous_cell(geom, 24, 0.2, 1e-6, 1.1)

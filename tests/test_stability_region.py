@@ -4,8 +4,8 @@ import math
 
 import pytest
 
-from sphcore.region import check_defaults, stable_region
-from sphcore.stability import stability_numbers
+from porescale.region import check_defaults, stable_region
+from porescale.stability import stability_numbers
 
 
 def _entry(case, parameter, stable, **numbers):

@@ -7,7 +7,7 @@ test_steady_poiseuille_coarse_bias_smaller_with_corrected_softening.
 import pytest
 
 from porescale.config import scheme as scheme_config
-from sphcore import validation
+from porescale import validation
 
 pytestmark = pytest.mark.slow
 

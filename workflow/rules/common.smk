@@ -31,21 +31,21 @@ PYTHON = sys.executable
 # solver code reruns the jobs that use it (Snakemake itself tracks only the job's script)
 from porescale.jobs import source_fingerprint
 
-# the solver core; the driver modules below are added only to the jobs that run them, so
-# editing the stability study does not rerun the validation
-SPH_DRIVERS = ("validation.py", "stability.py", "region.py", "benchmark.py")
-SPH_CORE = source_fingerprint(Path(workflow.basedir) / "sphcore", exclude=SPH_DRIVERS)
+# the solver; the study drivers (porescale modules) are added only to the jobs that run
+# them, so editing the stability study does not rerun the validation
+SPH_CORE = source_fingerprint(Path(workflow.basedir) / "sphcore")
 
 
 def sph_code(*drivers):
+    """Code version of an SPH job: the solver's and its study drivers' (porescale files)."""
     if not drivers:
         return SPH_CORE
     return SPH_CORE + source_fingerprint(
-        Path(workflow.basedir) / "sphcore", only=drivers
+        Path(workflow.basedir) / "porescale", only=drivers
     )
 
 
-SPH_CODE = SPH_CORE
+SPH_CODE = sph_code("averaging.py")
 
 
 def run_control_with(overrides):
@@ -57,22 +57,10 @@ def run_control_with(overrides):
 
 def averaging(section):
     """The time-averaging settings of a section (cells.sph, media): the keyword arguments
-    of sphcore.porous.porous_flow."""
+    of porescale.averaging.porous_flow."""
     return {
         key: section[key]
         for key in ("average_time", "min_average_time", "average_tolerance")
-    }
-
-
-def previous_force_state(wildcards):
-    """With media.warm_start, the final particles of the next smaller body force."""
-    forces = sorted(config["media"]["body_forces"])
-    b = float(wildcards.force)
-    smaller = [f for f in forces if f < b]
-    if not config["media"]["warm_start"] or not smaller:
-        return {}
-    return {
-        "previous": f"results/media/{wildcards.medium}/sph_b{smaller[-1]}_particles.npz"
     }
 
 

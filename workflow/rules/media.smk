@@ -113,7 +113,6 @@ rule fem_medium:
 
 rule sph_medium:
     input:
-        unpack(previous_force_state),
         script=workflow.source_path("../scripts/sph_medium.py"),
         jit=SPH_JIT,
         geometry="results/media/{medium}/geometry.npz",
@@ -141,9 +140,6 @@ rule sph_medium:
         scheme_name=STUDY_SCHEME,
         run_control=run_control_with(MED["run_control"]),
         averaging=averaging(MED),
-        previous_force=lambda w: max(
-            [f for f in MED["body_forces"] if f < float(w.force)], default=None
-        ),
         code=SPH_CODE,
     script:
         "../scripts/sph_medium.py"
@@ -186,7 +182,6 @@ rule sph_medium_resolution:
         scheme_name=STUDY_SCHEME,
         run_control=run_control_with(MED["run_control"]),
         averaging=averaging(MED),
-        previous_force=None,
         code=SPH_CODE,
     script:
         "../scripts/sph_medium.py"

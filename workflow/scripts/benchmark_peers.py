@@ -24,7 +24,7 @@ import numpy as np
 
 from porescale import io, jobs
 from sphcore import analytic
-from sphcore.benchmark import time_channel
+from porescale.benchmark import time_channel
 from sphcore.scenes import poiseuille_channel
 from sphcore.simulation import (Control, Scheme, Solver, choose_sound_speed, choose_time_step,
                                 jit_warmup)

@@ -1,7 +1,7 @@
-"""Snakemake job: the SPH channel benchmark (sphcore.benchmark) with the study's settings."""
+"""Snakemake job: the SPH channel benchmark (porescale.benchmark) with the study's settings."""
 
 from porescale import io, jobs
-from sphcore.benchmark import run_benchmark
+from porescale.benchmark import run_benchmark
 
 smk = snakemake  # noqa: F821
 log = jobs.setup_logging(smk.log[0])

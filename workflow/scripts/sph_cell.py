@@ -8,7 +8,8 @@ import pandas as pd
 
 from porescale import io, jobs, media
 from porescale.config import regular_cell
-from sphcore.porous import porous_cell, porous_flow
+from porescale.averaging import porous_flow
+from sphcore.porous import porous_cell
 from sphcore.simulation import Control, NotSteady, Scheme, SimulationDiverged, jit_warmup
 
 smk = snakemake  # noqa: F821

@@ -6,7 +6,7 @@ import pandas as pd
 
 from porescale import io, jobs
 from sphcore.simulation import NotSteady, Scheme, SimulationDiverged, jit_warmup
-from sphcore.validation import run_channel
+from porescale.validation import run_channel
 
 smk = snakemake  # noqa: F821  (injected by Snakemake)
 log = jobs.setup_logging(smk.log[0])

@@ -7,7 +7,8 @@ import numpy as np
 import pandas as pd
 
 from porescale import io, jobs, media
-from sphcore.porous import porous_cell, porous_flow, warm_start
+from porescale.averaging import porous_flow
+from sphcore.porous import porous_cell
 from sphcore.simulation import Control, NotSteady, Scheme, SimulationDiverged, jit_warmup
 
 smk = snakemake  # noqa: F821
@@ -22,13 +23,6 @@ compile_s = jit_warmup(scheme, scenes=("cell",))
 log.info("JIT compile / cache load: %.2f s; %d threads", compile_s, threads)
 scene = porous_cell(cell, p.resolution, body_force, scheme.viscosity,
                     scheme.smoothing_length_ratio)
-if "previous" in smk.input.keys():
-    # warm start: the steady state of the next smaller force, scaled by the force ratio
-    prev = np.load(smk.input.previous)
-    factor = body_force / p.previous_force
-    warm_start(scene, prev["positions"], prev["velocities"], factor)
-    log.info("warm start from b = %g N/kg (%s), velocities x %.4g", p.previous_force,
-             smk.input.previous, factor)
 log.info("%s at b = %g N/kg: %d fluid + %d solid particles, lattice porosity %.5f "
          "(geometry %.5f)", cell.name, body_force, scene.n_fluid, scene.n_solid,
          scene.extra["lattice_porosity"], cell.porosity)
@@ -41,8 +35,7 @@ except (SimulationDiverged, NotSteady) as err:
     log.error("%s", err)
     sys.exit(1)
 record.update(medium=cell.name, porosity=cell.porosity, body_force=body_force,
-              scheme_name=p.scheme_name, compile_s=compile_s, threads=threads,
-              warm_start_from=p.previous_force if "previous" in smk.input.keys() else None)
+              scheme_name=p.scheme_name, compile_s=compile_s, threads=threads)
 io.write_dataframe(smk.output.history, pd.DataFrame(history))
 tmp = smk.output.particles + ".part.npz"
 np.savez_compressed(tmp, positions=final.positions, velocities=final.velocities,

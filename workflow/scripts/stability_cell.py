@@ -1,11 +1,11 @@
-"""Snakemake job: one stability sweep on the cylinder cell (sphcore.stability), one run per
+"""Snakemake job: one stability sweep on the cylinder cell (porescale.stability), one run per
 value of the parameter named by the wildcard, errors against the converged FEM
 permeability."""
 
 from porescale import io, jobs
 from porescale.config import regular_cell
 from sphcore.simulation import Scheme, jit_warmup
-from sphcore.stability import describe, run_cell_case
+from porescale.stability import describe, run_cell_case
 
 smk = snakemake  # noqa: F821
 log = jobs.setup_logging(smk.log[0])

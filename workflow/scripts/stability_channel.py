@@ -1,10 +1,10 @@
-"""Snakemake job: one channel stability sweep (sphcore.stability), one run per value of the
+"""Snakemake job: one channel stability sweep (porescale.stability), one run per value of the
 parameter named by the wildcard; `viscous_check` is the time-step sweep at the finer
 resolution."""
 
 from porescale import io, jobs
 from sphcore.simulation import Scheme, jit_warmup
-from sphcore.stability import describe, run_case
+from porescale.stability import describe, run_case
 
 smk = snakemake  # noqa: F821
 log = jobs.setup_logging(smk.log[0])

@@ -22,7 +22,7 @@ import textwrap  # noqa: E402
 # switches (0 = off, 1 = on) and the single long run share one categorical panel; every numeric
 # sweep gets its own
 CATEGORICAL = ("artificial_stress", "xsph", "wall_repulsion", "transport_velocity",
-               "drift_correction", "long_run")
+               "long_run")
 # a sweep repeated at another resolution (the viscous check) is a panel of its own
 if "resolution" in table:
     several = table.groupby("parameter")["resolution"].nunique()

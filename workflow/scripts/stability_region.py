@@ -2,7 +2,7 @@
 where every default scene of the study sits inside it."""
 
 from porescale import io, jobs
-from sphcore.region import check_defaults, stable_region
+from porescale.region import check_defaults, stable_region
 
 smk = snakemake  # noqa: F821
 log = jobs.setup_logging(smk.log[0])

@@ -10,7 +10,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from porescale import io, jobs  # noqa: E402
-from sphcore.validation import exact_profile  # noqa: E402
+from porescale.validation import exact_profile  # noqa: E402
 
 smk = snakemake  # noqa: F821
 jobs.setup_logging(smk.log[0])

@@ -12,25 +12,25 @@ Parameters (each relative to the default scene):
   reynolds          body force b = 8 Re nu^2 / L^3 (Re = u_peak L / nu)
   h_over_dx         smoothing length ratio
   disorder          initial random displacement, uniform in a disc of radius value x dx
-  artificial_stress / xsph / wall_repulsion / transport_velocity / drift_correction
+  artificial_stress / xsph / wall_repulsion / transport_velocity
                     0 = switched off, 1 = switched on (against the scheme given)
   long_run          default settings run for value x end_time
 
 Each entry also records the dimensionless numbers of its run (:func:`stability_numbers`), so
-that the region found in one scene can be stated for any other (``sphcore.region``).
+that the region found in one scene can be stated for any other (``porescale.region``).
 """
 
 import math
 
 import numpy as np
 
-from . import analytic, scenes
-from .simulation import (Control, NotSteady, Scheme, SimulationDiverged, Solver,
-                         choose_sound_speed, choose_time_step)
+from sphcore import analytic, scenes
+from sphcore.porous import porous_cell
+from sphcore.simulation import (Control, NotSteady, Scheme, SimulationDiverged, Solver,
+                                choose_sound_speed, choose_time_step)
 
 
-SWITCHES = ("artificial_stress", "xsph", "wall_repulsion", "transport_velocity",
-            "drift_correction")
+SWITCHES = ("artificial_stress", "xsph", "wall_repulsion", "transport_velocity")
 
 
 def describe(entry, error_name="error"):
@@ -184,7 +184,6 @@ def run_cell_case(parameter, value, geometry, resolution, fluid, sph, body_force
     pore Reynolds number (``reynolds_reference`` at ``body_force``) becomes ``value``, and
     ``transport_velocity`` = 0 switches the transport velocity off.
     """
-    from .porous import porous_cell
 
     nu = fluid["kinematic_viscosity"]
     scheme = Scheme.from_config(fluid, sph)

@@ -1,14 +1,18 @@
 """The stable region of the SPH scheme, and where the study's default scenes sit in it.
 
-Reads the entries of the stability study (``sphcore.stability``), each of which records the
+Reads the entries of the stability study (``porescale.stability``), each of which records the
 dimensionless numbers of its run, and states the region in those numbers, so that it
 applies to scenes at other resolutions and forcings than the ones swept.
 """
 
 import math
 
-from . import scenes
-from .simulation import Scheme
+from sphcore import scenes
+from sphcore.porous import porous_cell
+from sphcore.simulation import Scheme
+
+from . import config as cfgmod
+from . import media
 from .stability import scene_numbers
 
 # the sweep that varies each number (with the automatic step, the sound-speed sweep keeps
@@ -97,9 +101,6 @@ def default_scenes(config):
     resolution and body force only (:func:`sphcore.porous.porous_cell`), which it shares
     with the Berea medium.
     """
-    from porescale import config as cfgmod
-    from porescale import media
-    from .porous import porous_cell
 
     fluid = config["fluid"]
     nu = fluid["kinematic_viscosity"]

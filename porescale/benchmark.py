@@ -1,6 +1,6 @@
 """Benchmark of the SPH channel solver: particles, steps, wall seconds, particle-steps/s.
 
-Run ``python -m sphcore.benchmark --config config/config.yaml`` (add ``--json FILE`` to store
+Run ``python -m porescale.benchmark --config config/config.yaml`` (add ``--json FILE`` to store
 the numbers). JIT compilation is timed separately (first warm-up call) and excluded from the
 run times; each case runs a fixed number of steps of the Poiseuille channel with the study
 scheme, after one untimed run of the same case to settle caches.
@@ -12,9 +12,12 @@ import time
 
 import numba
 
-from .scenes import poiseuille_channel
-from .simulation import (Control, Scheme, Solver, choose_sound_speed, choose_time_step,
-                         jit_warmup)
+from sphcore.scenes import poiseuille_channel
+from sphcore.simulation import (Control, Scheme, Solver, choose_sound_speed, choose_time_step,
+                                jit_warmup)
+
+from . import config as study_config
+from . import io
 
 
 def time_channel(resolution, width, fluid, sph, body_force, steps, repeats=3):
@@ -55,9 +58,6 @@ def run_benchmark(resolutions, threads, steps, width, fluid, sph, body_force, ou
 
 
 def main(argv=None):
-    from porescale import config as study_config
-    from porescale import io
-
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--config", default="config/config.yaml")
     ap.add_argument("--resolutions", type=int, nargs="+")

@@ -10,8 +10,8 @@ import math
 
 import numpy as np
 
-from . import analytic, scenes
-from .simulation import Control, Scheme, Solver
+from sphcore import analytic, scenes
+from sphcore.simulation import Control, Scheme, Solver
 
 FLOWS = ("poiseuille", "couette")
 

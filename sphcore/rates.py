@@ -1,0 +1,295 @@
+"""The pair passes: per-particle pressure terms, summation density, and the fluid rates
+(acceleration, continuity density rate, drift), assembled from the terms of ``terms``.
+
+Each fluid pair is evaluated once and updates both particles (i's own sum, j's share into
+a per-thread slice of ``lists.scatter``, so the loop is parallel over i with no write
+races); the terms are antisymmetric (acceleration, drift) or symmetric (density rate) in i
+and j, so linear momentum is conserved to round-off between real particles. The pairs that
+update i only (solid particles, mirror images across walls) are in the side lists.
+
+The rates are taken at the predicted state of :class:`sphcore.state.Particles`
+(``velocity_predicted``, ``density_predicted``), which holds the solid particles' boundary
+values from :func:`sphcore.boundaries.solid_boundary_values`.
+"""
+
+import math
+from typing import NamedTuple
+
+from numba import get_thread_id, njit, prange
+
+from .boundaries import ghost_velocity, lennard_jones
+from .kernel import PAIR_LOOP_FASTMATH, norm_2d, pair_kernel, w_dw_quintic
+from .neighbours import image_y, min_image
+from .state import SCATTER_COLUMNS
+from .terms import (artificial_stress, continuity_rate, morris_viscosity, pair_acceleration,
+                    pressure_coefficient, store_pressure_terms, transport_velocity_weight,
+                    xsph_weight)
+
+@njit(cache=True, parallel=True)
+def equation_of_state(density, pressure_table, n, eos):
+    """Fill pressure_table[i] = :func:`sphcore.terms.pressure_terms` of the first n
+    particles' densities [kg/m^3]."""
+    for i in prange(n):
+        store_pressure_terms(pressure_table, i, density[i], eos)
+
+
+class Particle(NamedTuple):
+    """One particle's values that its pair loop reads for every pair (held in registers)."""
+
+    x: float                 # position [m]
+    y: float
+    u: float                 # predicted velocity [m/s]
+    v: float
+    rho: float               # predicted density [kg/m^3]
+    p_rho2: float            # P / rho^2
+    stress_r: float          # R of the artificial stress
+    positive: bool           # P > 0
+    inv_rho: float
+    inv_rho2: float
+
+
+@njit(cache=True, inline="always")
+def particle(particles, i):
+    """:class:`Particle` i of the predicted state."""
+    pos, vel, prs = particles.position, particles.velocity_predicted, particles.pressure_terms
+    return Particle(pos[i, 0], pos[i, 1], vel[i, 0], vel[i, 1], particles.density_predicted[i],
+                    prs[i, 1], prs[i, 2], prs[i, 0] > 0.0, prs[i, 3], prs[i, 4])
+
+
+@njit(cache=True, inline="always")
+def pair_momentum(me, particles, j, dx, dy, uij, vij, fluid, stress):
+    """Pressure (with artificial stress) and viscous acceleration [m/s^2] of pair (i, j) on
+    particle i (``me``, a :class:`Particle`) at separation (dx, dy) [m] and relative
+    velocity (uij, vij) [m/s]; also W, grad_i W, r and 1/r for the other terms (see
+    :func:`sphcore.kernel.pair_kernel`)."""
+    prs = particles.pressure_terms
+    h = fluid.smoothing_length
+    r2, r, inv_r, w, dwdr, gx, gy = pair_kernel(dx, dy, 1.0 / h, norm_2d(h))
+    weight = pressure_coefficient(me.p_rho2, prs[j, 1])
+    if stress is not None:
+        weight += artificial_stress(weight, me.stress_r, prs[j, 2], me.positive, prs[j, 0], w,
+                                    stress)
+    visc = morris_viscosity(fluid.mass, fluid.viscosity, me.inv_rho, prs[j, 3], r, dwdr, r2,
+                            fluid.viscosity_softening)
+    fx, fy = pair_acceleration(visc, weight, fluid.mass, uij, vij, gx, gy)
+    return fx, fy, w, gx, gy, r, inv_r
+
+
+@njit(cache=True, inline="always")
+def _fluid_pair_sums(particles, i, me, thread, scratch, fluid, domain, lists, continuity,
+                     stress, xsph_eps, transport_coef):
+    """Sums (ax, ay, drho, drift x, drift y) of i over its fluid pairs j > i; j's shares go
+    to this thread's slice of ``scratch``, the scatter buffer (passed in: see state.py)."""
+    pos, vel, rho = particles.position, particles.velocity_predicted, particles.density_predicted
+    prs, nbr = particles.pressure_terms, lists.pairs
+    ax = ay = rate = sx = sy = 0.0
+    for k in range(lists.pair_count[i]):
+        j = nbr[i, k]
+        dx = min_image(me.x - pos[j, 0], domain.lx, domain.periodic_x)
+        dy = min_image(me.y - pos[j, 1], domain.ly, domain.periodic_y)
+        uij = me.u - vel[j, 0]
+        vij = me.v - vel[j, 1]
+        fx, fy, w, gx, gy, _, _ = pair_momentum(me, particles, j, dx, dy, uij, vij, fluid, stress)
+        ax += fx
+        ay += fy
+        scratch[thread, j, 0] -= fx
+        scratch[thread, j, 1] -= fy
+        if continuity is not None:
+            c = continuity_rate(fluid.mass, uij, vij, gx, gy)
+            rate += c
+            scratch[thread, j, 2] += c
+        if xsph_eps is not None or transport_coef is not None:
+            dsx = 0.0
+            dsy = 0.0
+            if xsph_eps is not None:
+                fac = xsph_weight(xsph_eps, fluid.mass, w, me.rho, rho[j])
+                dsx -= fac * uij
+                dsy -= fac * vij
+            if transport_coef is not None:
+                fac = transport_velocity_weight(transport_coef * fluid.mass, me.inv_rho2,
+                                                prs[j, 4])
+                dsx -= fac * gx
+                dsy -= fac * gy
+            sx += dsx
+            sy += dsy
+            scratch[thread, j, 3] -= dsx
+            scratch[thread, j, 4] -= dsy
+    return ax, ay, rate, sx, sy
+
+
+@njit(cache=True, inline="always")
+def _side_pair_sums(particles, i, me, sums, fluid, domain, lists, continuity, stress, xsph_eps,
+                    repulsion, transport_coef, mirror_walls):
+    """``sums`` (ax, ay, drho, drift x, drift y) of i continued over its side list: solid
+    particles (which also repel fluid closer than the repulsion cutoff) and mirror images
+    across walls, with ghost velocities."""
+    pos, vel, rho = particles.position, particles.velocity_predicted, particles.density_predicted
+    prs, n_fluid = particles.pressure_terms, lists.side_count.shape[0]
+    ax, ay, rate, sx, sy = sums
+    for k in range(lists.side_count[i]):
+        j = lists.side[i, k]
+        uj, vj, yj = vel[j, 0], vel[j, 1], pos[j, 1]
+        if mirror_walls is not None:
+            image = lists.side_image[i, k]
+            yj = image_y(yj, image, domain.ly)
+            uj, vj = ghost_velocity(uj, vj, image, mirror_walls.u_bottom, mirror_walls.u_top)
+        dx = min_image(me.x - pos[j, 0], domain.lx, domain.periodic_x)
+        dy = min_image(me.y - yj, domain.ly, domain.periodic_y)
+        uij = me.u - uj
+        vij = me.v - vj
+        fx, fy, w, gx, gy, r, inv_r = pair_momentum(me, particles, j, dx, dy, uij, vij, fluid,
+                                                    stress)
+        fluid_j = j < n_fluid          # a mirror image of a fluid particle
+        ax += fx
+        ay += fy
+        if continuity is not None:
+            # solid particles do not move: their mirrored velocity is for the viscous
+            # (no-slip) term only, the divergence sees the true velocity 0
+            if fluid_j:
+                rate += continuity_rate(fluid.mass, uij, vij, gx, gy)
+            else:
+                rate += continuity_rate(fluid.mass, me.u, me.v, gx, gy)
+        if xsph_eps is not None and fluid_j:
+            fac = xsph_weight(xsph_eps, fluid.mass, w, me.rho, rho[j])
+            sx -= fac * uij
+            sy -= fac * vij
+        if transport_coef is not None:
+            fac = transport_velocity_weight(transport_coef * fluid.mass, me.inv_rho2, prs[j, 4])
+            sx -= fac * gx
+            sy -= fac * gy
+        if repulsion is not None and not fluid_j:
+            f = lennard_jones(r, repulsion.strength, repulsion.cutoff, repulsion.p1,
+                              repulsion.p2) * inv_r
+            ax += f * dx
+            ay += f * dy
+    return ax, ay, rate, sx, sy
+
+
+@njit(cache=True, parallel=True, fastmath=PAIR_LOOP_FASTMATH)
+def _fluid_pair_pass(particles, fluid, domain, lists, continuity, stress, xsph_eps, repulsion,
+                     transport_coef, mirror_walls):
+    """Every fluid particle's pair sums into the scatter buffer (its own and its partners')."""
+    scratch = lists.scatter
+    for i in prange(lists.side_count.shape[0]):
+        thread = get_thread_id()
+        me = particle(particles, i)
+        sums = _fluid_pair_sums(particles, i, me, thread, scratch, fluid, domain, lists,
+                                continuity, stress, xsph_eps, transport_coef)
+        ax, ay, rate, sx, sy = _side_pair_sums(particles, i, me, sums, fluid, domain, lists,
+                                               continuity, stress, xsph_eps, repulsion,
+                                               transport_coef, mirror_walls)
+        scratch[thread, i, 0] += ax
+        scratch[thread, i, 1] += ay
+        scratch[thread, i, 2] += rate
+        scratch[thread, i, 3] += sx
+        scratch[thread, i, 4] += sy
+
+
+@njit(cache=True, parallel=True, fastmath=PAIR_LOOP_FASTMATH)
+def _reduce_rates(particles, fluid, domain, lists, continuity, repulsion):
+    """Sum the threads' slices into the rates (plus body force and wall repulsion), and
+    zero the slices for the next pass."""
+    scratch = lists.scatter
+    acc, drho, drift = particles.acceleration, particles.density_rate, particles.drift
+    for i in prange(lists.side_count.shape[0]):
+        ax = fluid.body_force_x
+        ay = fluid.body_force_y
+        rate = sx = sy = 0.0
+        for thread in range(scratch.shape[0]):
+            ax += scratch[thread, i, 0]
+            ay += scratch[thread, i, 1]
+            rate += scratch[thread, i, 2]
+            sx += scratch[thread, i, 3]
+            sy += scratch[thread, i, 4]
+            for c in range(SCATTER_COLUMNS):
+                scratch[thread, i, c] = 0.0
+        if repulsion is not None:
+            yi = particles.position[i, 1]
+            if domain.wall_bottom:
+                ay += lennard_jones(yi, repulsion.strength, repulsion.cutoff, repulsion.p1,
+                                    repulsion.p2)
+            if domain.wall_top:
+                ay -= lennard_jones(domain.ly - yi, repulsion.strength, repulsion.cutoff,
+                                    repulsion.p1, repulsion.p2)
+        acc[i, 0] = ax
+        acc[i, 1] = ay
+        if continuity is not None:
+            drho[i] = rate
+        drift[i, 0] = sx
+        drift[i, 1] = sy
+
+
+@njit(cache=True)
+def fluid_rates(particles, fluid, domain, lists, terms):
+    """Fill acceleration [m/s^2], density_rate [kg/(m^3 s)] (continuity density only) and
+    drift [m/s] (XSPH and transport velocity) of the fluid particles of ``particles``, from
+    the predicted state, for the optional :class:`sphcore.state.Terms` ``terms``."""
+    _fluid_pair_pass(particles, fluid, domain, lists, terms.continuity, terms.artificial_stress,
+                     terms.xsph, terms.wall_repulsion, terms.transport_velocity,
+                     terms.mirror_walls)
+    _reduce_rates(particles, fluid, domain, lists, terms.continuity, terms.wall_repulsion)
+
+
+@njit(cache=True, parallel=True, fastmath=True)
+def _summation_pass(particles, fluid, domain, lists, mirror_walls):
+    """Each fluid particle's W sums into column 0 of the scatter buffer: its own over all its
+    neighbours, and its fluid partners' shares, scattered after its gather loop."""
+    pos = particles.position
+    nbr, scratch, pair_weights = lists.pairs, lists.scatter, lists.pair_weights
+    h = fluid.smoothing_length
+    inv_h = 1.0 / h
+    norm = norm_2d(h)
+    for i in prange(lists.side_count.shape[0]):
+        thread = get_thread_id()
+        xi = pos[i, 0]
+        yi = pos[i, 1]
+        total = 0.0
+        count = lists.pair_count[i]
+        for k in range(count):
+            j = nbr[i, k]
+            dx = min_image(xi - pos[j, 0], domain.lx, domain.periodic_x)
+            dy = min_image(yi - pos[j, 1], domain.ly, domain.periodic_y)
+            w, _ = w_dw_quintic(math.sqrt(dx * dx + dy * dy), inv_h, norm)  # 0 beyond 3h
+            total += w
+            pair_weights[thread, k] = w
+        for k in range(count):
+            scratch[thread, nbr[i, k], 0] += pair_weights[thread, k]
+        for k in range(lists.side_count[i]):
+            j = lists.side[i, k]
+            yj = pos[j, 1]
+            if mirror_walls is not None:
+                yj = image_y(yj, lists.side_image[i, k], domain.ly)
+            dx = min_image(xi - pos[j, 0], domain.lx, domain.periodic_x)
+            dy = min_image(yi - yj, domain.ly, domain.periodic_y)
+            w, _ = w_dw_quintic(math.sqrt(dx * dx + dy * dy), inv_h, norm)
+            total += w
+        scratch[thread, i, 0] += total
+
+
+@njit(cache=True, parallel=True, fastmath=True)
+def _summation_reduce(particles, fluid, eos, lists):
+    """rho_i = m (W(0) + the threads' sums), and its pressure terms; zero the sums."""
+    scratch, rho, prs = lists.scatter, particles.density_predicted, particles.pressure_terms
+    self_w = norm_2d(fluid.smoothing_length) * (3.0**5 - 6.0 * 2.0**5 + 15.0)     # W(0)
+    for i in prange(lists.side_count.shape[0]):
+        total = self_w
+        for thread in range(scratch.shape[0]):
+            total += scratch[thread, i, 0]
+            scratch[thread, i, 0] = 0.0
+        rho[i] = fluid.mass * total
+        store_pressure_terms(prs, i, rho[i], eos)
+
+
+@njit(cache=True)
+def summation_density(particles, fluid, eos, domain, lists, mirror_walls):
+    """density_predicted_i = sum_j m W_ij [kg/m^3] over all neighbours (fluid, solid and
+    wall images) and the particle itself, for the fluid particles, and their pressure terms.
+
+    Depends on positions only, so it cannot drift; the solid particles and the mirror
+    images complete the kernel support at solid surfaces and walls. mirror_walls is None in
+    a scene without walls. The partners' shares are scattered after i's gather loop, from a
+    per-thread row of ``lists.pair_weights``: with the scatter inside the gather loop the
+    pass cost about what the gathers alone and the scatter alone cost, one after the other
+    (docs/decisions.md)."""
+    _summation_pass(particles, fluid, domain, lists, mirror_walls)
+    _summation_reduce(particles, fluid, eos, lists)
