@@ -103,15 +103,14 @@ def _guarded_run(scene, scheme, control, entry):
     return None
 
 
-def run_case(parameter, value, resolution, width, fluid, sph, end_time, error_bound,
-             seed=0, body_force=0.02, case="poiseuille"):
-    """One stability run; returns the ``stability`` entry of SUMMARY.md (plus details);
-    ``case`` names it (e.g. a second resolution as its own case)."""
-    nu = fluid["kinematic_viscosity"]
-    scheme = Scheme.from_config(fluid, sph)
-    disorder = 0.0
+def apply_sweep_value(parameter, value, scheme, end_time, reynolds_force):
+    """Apply one sweep value to a copy-free ``scheme`` (changed in place); return
+    (body force [N/kg] or None to keep the scene's, initial disorder [dx], end time [s]).
+    ``reynolds_force(value)`` is the body force of pore Reynolds number ``value``. The time
+    step and Mach sweeps need the scene: :func:`scene_control` applies them."""
+    body_force, disorder = None, 0.0
     if parameter == "reynolds":
-        body_force = 8.0 * value * nu**2 / width**3
+        body_force = reynolds_force(value)
     elif parameter == "h_over_dx":
         scheme.smoothing_length_ratio = value
     elif parameter == "disorder":
@@ -121,25 +120,46 @@ def run_case(parameter, value, resolution, width, fluid, sph, end_time, error_bo
     elif parameter == "long_run":
         end_time = end_time * value
     elif parameter not in ("time_step_factor", "mach"):
-        raise ValueError(f"stability parameter {parameter!r} is not allowed")
-    scene = _scene(resolution, width, body_force, nu, disorder, seed)
-    peak = analytic.poiseuille_peak(body_force, nu, width)
+        raise ValueError(f"stability parameter {parameter!r} is not allowed; allowed: "
+                         f"time_step_factor, mach, reynolds, h_over_dx, disorder, long_run, "
+                         f"{', '.join(SWITCHES)}")
+    return body_force, disorder, end_time
+
+
+def scene_control(parameter, value, scene, scheme, end_time, sample=0.01):
+    """The run's :class:`Control` and step cap (None unless the time step is swept), after
+    the scene-dependent sweeps: ``mach`` sets c_s = V / value, ``time_step_factor`` a fixed
+    dt = value x the automatic one (allowed beyond the stable region: the study goes there
+    on purpose), run for a whole number of steps, sampled at whole steps near ``sample``."""
     if parameter == "mach":
-        scheme.sound_speed = peak / value
-    sample = 0.01
-    if parameter == "time_step_factor":
-        c = choose_sound_speed(scene, scheme)
-        dt_auto, _ = choose_time_step(scene, scheme, c, sample)
-        scheme.time_step_mode = "fixed"
-        scheme.fixed_time_step = value * dt_auto
-        scheme.allow_unstable = True    # the study goes beyond the stable region on purpose
-        sample = scheme.fixed_time_step * max(1, round(0.01 / scheme.fixed_time_step))
-    steps_cap = None
+        scheme.sound_speed = scene.velocity_scale / value
     control = Control(stop="time", end_time=end_time, sample_interval=sample,
                       progress_interval=1e9)
-    if parameter == "time_step_factor":
-        steps_cap = int(math.ceil(end_time / scheme.fixed_time_step))
-        control.stop, control.steps = "steps", steps_cap
+    if parameter != "time_step_factor":
+        return control, None
+    dt_auto, _ = choose_time_step(scene, scheme, choose_sound_speed(scene, scheme), sample)
+    scheme.time_step_mode = "fixed"
+    scheme.fixed_time_step = value * dt_auto
+    scheme.allow_unstable = True
+    control.sample_interval = scheme.fixed_time_step * max(
+        1, round(sample / scheme.fixed_time_step))
+    steps_cap = int(math.ceil(end_time / scheme.fixed_time_step))
+    control.stop, control.steps = "steps", steps_cap
+    return control, steps_cap
+
+
+def run_case(parameter, value, resolution, width, fluid, sph, end_time, error_bound,
+             seed=0, body_force=0.02, case="poiseuille"):
+    """One stability run; returns the ``stability`` entry of SUMMARY.md (plus details);
+    ``case`` names it (e.g. a second resolution as its own case)."""
+    nu = fluid["kinematic_viscosity"]
+    scheme = Scheme.from_config(fluid, sph)
+    forced, disorder, end_time = apply_sweep_value(
+        parameter, value, scheme, end_time, lambda re: 8.0 * re * nu**2 / width**3)
+    body_force = body_force if forced is None else forced
+    scene = _scene(resolution, width, body_force, nu, disorder, seed)
+    peak = analytic.poiseuille_peak(body_force, nu, width)
+    control, steps_cap = scene_control(parameter, value, scene, scheme, end_time)
     entry = {"case": case, "parameter": parameter, "value": float(value),
              "resolution": int(resolution), "body_force": body_force,
              "numbers": scene_numbers(scene, scheme, control.sample_interval)}
@@ -184,22 +204,11 @@ def run_cell_case(parameter, value, geometry, resolution, fluid, sph, body_force
     pore Reynolds number (``reynolds_reference`` at ``body_force``) becomes ``value``, and
     ``transport_velocity`` = 0 switches the transport velocity off.
     """
-
     nu = fluid["kinematic_viscosity"]
     scheme = Scheme.from_config(fluid, sph)
-    disorder = 0.0
-    if parameter == "reynolds":
-        body_force = body_force * value / reynolds_reference
-    elif parameter == "h_over_dx":
-        scheme.smoothing_length_ratio = value
-    elif parameter == "disorder":
-        disorder = value
-    elif parameter in SWITCHES:
-        setattr(scheme, parameter, bool(value))
-    elif parameter == "long_run":
-        end_time = end_time * value
-    elif parameter not in ("time_step_factor", "mach"):
-        raise ValueError(f"stability parameter {parameter!r} is not allowed")
+    forced, disorder, end_time = apply_sweep_value(
+        parameter, value, scheme, end_time, lambda re: body_force * re / reynolds_reference)
+    body_force = body_force if forced is None else forced
     scene = porous_cell(geometry, resolution, body_force, nu, scheme.smoothing_length_ratio)
     if disorder > 0.0:
         rng = np.random.default_rng(seed)
@@ -211,22 +220,7 @@ def run_cell_case(parameter, value, geometry, resolution, fluid, sph, body_force
         # a displacement may not put a particle into the solid: those stay on the lattice
         inside = np.asarray(geometry.solid_mask(moved[:, 0], moved[:, 1]), dtype=bool)
         scene.positions[~inside] = moved[~inside]
-    if parameter == "mach":
-        scheme.sound_speed = scene.velocity_scale / value
-    sample = 0.01
-    steps_cap = None
-    control = Control(stop="time", end_time=end_time, sample_interval=sample,
-                      progress_interval=1e9)
-    if parameter == "time_step_factor":
-        c = choose_sound_speed(scene, scheme)
-        dt_auto, _ = choose_time_step(scene, scheme, c, sample)
-        scheme.time_step_mode = "fixed"
-        scheme.fixed_time_step = value * dt_auto
-        scheme.allow_unstable = True
-        control.sample_interval = scheme.fixed_time_step * max(
-            1, round(sample / scheme.fixed_time_step))
-        steps_cap = int(math.ceil(end_time / scheme.fixed_time_step))
-        control.stop, control.steps = "steps", steps_cap
+    control, steps_cap = scene_control(parameter, value, scene, scheme, end_time)
     entry = {"case": f"{geometry.name}_cell", "parameter": parameter, "value": float(value),
              "resolution": int(resolution), "body_force": float(body_force),
              "numbers": scene_numbers(scene, scheme, control.sample_interval)}

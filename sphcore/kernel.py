@@ -40,23 +40,6 @@ def w_quintic(r, h):
 
 
 @njit(cache=True, inline="always")
-def dw_quintic(r, h):
-    """Radial derivative dW/dr [1/m^3]; grad_i W_ij = dW/dr * (x_i - x_j) / r."""
-    q = r / h
-    if q >= 3.0:
-        return 0.0
-    t3 = 3.0 - q
-    d = -5.0 * t3 * t3 * t3 * t3
-    if q < 2.0:
-        t2 = 2.0 - q
-        d += 30.0 * t2 * t2 * t2 * t2
-        if q < 1.0:
-            t1 = 1.0 - q
-            d -= 75.0 * t1 * t1 * t1 * t1
-    return norm_2d(h) * d / h
-
-
-@njit(cache=True, inline="always")
 def w_dw_quintic(r, inv_h, norm):
     """(W [1/m^2], dW/dr [1/m^3]) in one pass, sharing the powers of (3-q), (2-q), (1-q).
 

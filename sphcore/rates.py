@@ -36,6 +36,7 @@ def equation_of_state(density, pressure_table, n, eos):
 class Particle(NamedTuple):
     """One particle's values that its pair loop reads for every pair (held in registers)."""
 
+    index: int
     x: float                 # position [m]
     y: float
     u: float                 # predicted velocity [m/s]
@@ -52,7 +53,7 @@ class Particle(NamedTuple):
 def particle(particles, i):
     """:class:`Particle` i of the predicted state."""
     pos, vel, prs = particles.position, particles.velocity_predicted, particles.pressure_terms
-    return Particle(pos[i, 0], pos[i, 1], vel[i, 0], vel[i, 1], particles.density_predicted[i],
+    return Particle(i, pos[i, 0], pos[i, 1], vel[i, 0], vel[i, 1], particles.density_predicted[i],
                     prs[i, 1], prs[i, 2], prs[i, 0] > 0.0, prs[i, 3], prs[i, 4])
 
 
@@ -76,15 +77,15 @@ def pair_momentum(me, particles, j, dx, dy, uij, vij, fluid, stress):
 
 
 @njit(cache=True, inline="always")
-def _fluid_pair_sums(particles, i, me, thread, scratch, fluid, domain, lists, continuity,
+def _fluid_pair_sums(particles, me, thread, scratch, fluid, domain, lists, continuity,
                      stress, xsph_eps, transport_coef):
     """Sums (ax, ay, drho, drift x, drift y) of i over its fluid pairs j > i; j's shares go
     to this thread's slice of ``scratch``, the scatter buffer (passed in: see state.py)."""
     pos, vel, rho = particles.position, particles.velocity_predicted, particles.density_predicted
     prs, nbr = particles.pressure_terms, lists.pairs
     ax = ay = rate = sx = sy = 0.0
-    for k in range(lists.pair_count[i]):
-        j = nbr[i, k]
+    for k in range(lists.pair_count[me.index]):
+        j = nbr[me.index, k]
         dx = min_image(me.x - pos[j, 0], domain.lx, domain.periodic_x)
         dy = min_image(me.y - pos[j, 1], domain.ly, domain.periodic_y)
         uij = me.u - vel[j, 0]
@@ -118,7 +119,7 @@ def _fluid_pair_sums(particles, i, me, thread, scratch, fluid, domain, lists, co
 
 
 @njit(cache=True, inline="always")
-def _side_pair_sums(particles, i, me, sums, fluid, domain, lists, continuity, stress, xsph_eps,
+def _side_pair_sums(particles, me, sums, fluid, domain, lists, continuity, stress, xsph_eps,
                     repulsion, transport_coef, mirror_walls):
     """``sums`` (ax, ay, drho, drift x, drift y) of i continued over its side list: solid
     particles (which also repel fluid closer than the repulsion cutoff) and mirror images
@@ -126,6 +127,7 @@ def _side_pair_sums(particles, i, me, sums, fluid, domain, lists, continuity, st
     pos, vel, rho = particles.position, particles.velocity_predicted, particles.density_predicted
     prs, n_fluid = particles.pressure_terms, lists.side_count.shape[0]
     ax, ay, rate, sx, sy = sums
+    i = me.index
     for k in range(lists.side_count[i]):
         j = lists.side[i, k]
         uj, vj, yj = vel[j, 0], vel[j, 1], pos[j, 1]
@@ -173,9 +175,9 @@ def _fluid_pair_pass(particles, fluid, domain, lists, continuity, stress, xsph_e
     for i in prange(lists.side_count.shape[0]):
         thread = get_thread_id()
         me = particle(particles, i)
-        sums = _fluid_pair_sums(particles, i, me, thread, scratch, fluid, domain, lists,
+        sums = _fluid_pair_sums(particles, me, thread, scratch, fluid, domain, lists,
                                 continuity, stress, xsph_eps, transport_coef)
-        ax, ay, rate, sx, sy = _side_pair_sums(particles, i, me, sums, fluid, domain, lists,
+        ax, ay, rate, sx, sy = _side_pair_sums(particles, me, sums, fluid, domain, lists,
                                                continuity, stress, xsph_eps, repulsion,
                                                transport_coef, mirror_walls)
         scratch[thread, i, 0] += ax

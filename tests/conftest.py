@@ -1,4 +1,5 @@
 import logging
+import math
 from pathlib import Path
 
 import pytest
@@ -35,3 +36,17 @@ def rates(solver):
     solver.compute_rates()
     p = solver.particles
     return p.acceleration, p.density_rate, p.drift
+
+
+def dw_quintic(r, h):
+    """Radial derivative dW/dr [1/m^3] of the quintic spline, piecewise: the reference the
+    solver's branch-free ``sphcore.kernel.w_dw_quintic`` is checked against."""
+    q = r / h
+    if q >= 3.0:
+        return 0.0
+    d = -5.0 * (3.0 - q) ** 4
+    if q < 2.0:
+        d += 30.0 * (2.0 - q) ** 4
+        if q < 1.0:
+            d -= 75.0 * (1.0 - q) ** 4
+    return 7.0 / (478.0 * math.pi * h * h) * d / h

@@ -5,7 +5,8 @@ import pytest
 from scipy.integrate import quad
 
 from sphcore.eos import density_from_pressure, pressure, reference_pressure
-from sphcore.kernel import dw_quintic, norm_2d, w_dw_quintic, w_quintic
+from conftest import dw_quintic
+from sphcore.kernel import norm_2d, w_dw_quintic, w_quintic
 from sphcore.scenes import lattice
 
 

@@ -88,7 +88,8 @@ def test_pair_loop_equals_a_direct_sum_over_all_pairs(config):
     # the loop evaluates each fluid pair once and gives the partner its share; against the
     # formulas summed directly over every ordered pair (numpy, O(N^2)) on a disordered
     # periodic box with every term on and the continuity density
-    from sphcore.kernel import dw_quintic, w_quintic
+    from conftest import dw_quintic
+    from sphcore.kernel import w_quintic
 
     scene = scenes.periodic_box(10, 1e-3)
     rng = np.random.default_rng(5)
