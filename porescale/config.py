@@ -5,12 +5,17 @@ any job runs. The schema is ``config.schema.yaml`` beside this module.
 """
 
 import copy
+import importlib.util
 from pathlib import Path
 
 import jsonschema
 import yaml
 
 SCHEMA_PATH = Path(__file__).with_name("config.schema.yaml")
+# the solver's parameters (fluid, sph, run_control) with their defaults, units, descriptions
+# (found without importing sphcore, which would load Numba)
+SOLVER_SCHEMA_PATH = Path(importlib.util.find_spec("sphcore").origin).with_name(
+    "parameters.schema.yaml")
 
 
 class ConfigError(ValueError):
@@ -18,8 +23,12 @@ class ConfigError(ValueError):
 
 
 def load_schema():
+    """The study's JSON schema, with the solver's definitions merged into its $defs."""
     with open(SCHEMA_PATH) as f:
-        return yaml.safe_load(f)
+        schema = yaml.safe_load(f)
+    with open(SOLVER_SCHEMA_PATH) as f:
+        schema["$defs"].update(yaml.safe_load(f)["$defs"])
+    return schema
 
 
 def _allowed(schema):

@@ -132,18 +132,18 @@ def scene_control(parameter, value, scene, scheme, end_time, sample=0.01):
     dt = value x the automatic one (allowed beyond the stable region: the study goes there
     on purpose), run for a whole number of steps, sampled at whole steps near ``sample``."""
     if parameter == "mach":
-        scheme.sound_speed = scene.velocity_scale / value
+        scheme.equation_of_state_sound_speed = scene.velocity_scale / value
     control = Control(stop="time", end_time=end_time, sample_interval=sample,
                       progress_interval=1e9)
     if parameter != "time_step_factor":
         return control, None
     dt_auto, _ = choose_time_step(scene, scheme, choose_sound_speed(scene, scheme), sample)
     scheme.time_step_mode = "fixed"
-    scheme.fixed_time_step = value * dt_auto
-    scheme.allow_unstable = True
-    control.sample_interval = scheme.fixed_time_step * max(
-        1, round(sample / scheme.fixed_time_step))
-    steps_cap = int(math.ceil(end_time / scheme.fixed_time_step))
+    scheme.time_step_fixed = value * dt_auto
+    scheme.time_step_allow_unstable = True
+    control.sample_interval = scheme.time_step_fixed * max(
+        1, round(sample / scheme.time_step_fixed))
+    steps_cap = int(math.ceil(end_time / scheme.time_step_fixed))
     control.stop, control.steps = "steps", steps_cap
     return control, steps_cap
 

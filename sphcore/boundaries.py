@@ -114,7 +114,7 @@ class ShepardSums(NamedTuple):
     v2: float
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, fastmath=PAIR_LOOP_FASTMATH)
 def shepard_sums(particles, w, n_fluid, fluid, domain, lists, surface, inv_h, norm):
     """:class:`ShepardSums` of solid particle w from the predicted state; the distance
     sums stay 0 when ``surface`` is None (Adami's no-slip). inv_h = 1/h [1/m], norm the

@@ -167,12 +167,33 @@ def sort_by_lattice_cell(particles, n, domain, spacing):
     perm = lattice_order(particles.position, n, domain, spacing)
     for a in (particles.position, particles.velocity, particles.acceleration,
               particles.drift, particles.velocity_predicted, particles.acceleration_old,
-              particles.position_at_build):
-        a[:n] = a[perm]
+              particles.position_at_build, particles.pressure_terms):
+        _permute_rows(a, perm)
     for a in (particles.density, particles.density_rate, particles.density_predicted,
               particles.density_rate_old):
-        a[:n] = a[perm]
-    particles.pressure_terms[:n] = particles.pressure_terms[perm]
+        _permute_scalars(a, perm)
+
+
+@njit(cache=True)
+def _permute_rows(table, perm):
+    """table[:n] = table[perm] row by row, n = len(perm) (loops: see copy_vectors)."""
+    moved = np.empty((perm.shape[0], table.shape[1]))
+    for i in range(perm.shape[0]):
+        for c in range(table.shape[1]):
+            moved[i, c] = table[perm[i], c]
+    for i in range(perm.shape[0]):
+        for c in range(table.shape[1]):
+            table[i, c] = moved[i, c]
+
+
+@njit(cache=True)
+def _permute_scalars(values, perm):
+    """values[:n] = values[perm], n = len(perm)."""
+    moved = np.empty(perm.shape[0])
+    for i in range(perm.shape[0]):
+        moved[i] = values[perm[i]]
+    for i in range(perm.shape[0]):
+        values[i] = moved[i]
 
 
 @njit(cache=True)
@@ -183,13 +204,29 @@ def list_capacity(lists):
 
 
 @njit(cache=True)
+def copy_vectors(source, target):
+    """target[i] = source[i] for (N, 2) arrays (a loop: a slice assignment would compile
+    Numba's shape-error formatting, seconds of JIT for nothing)."""
+    for i in range(source.shape[0]):
+        target[i, 0] = source[i, 0]
+        target[i, 1] = source[i, 1]
+
+
+@njit(cache=True)
+def copy_scalars(source, target):
+    """target[i] = source[i] for (N,) arrays (see :func:`copy_vectors`)."""
+    for i in range(source.shape[0]):
+        target[i] = source[i]
+
+
+@njit(cache=True)
 def rebuild_neighbours(particles, n_fluid, domain, lists):
     """Rebuild the Verlet lists of all particles (the first n_fluid fluid, the rest solid)
     from a fresh cell list; return the largest list length."""
     pos = particles.position
     bin_particles(pos, domain, lists)
     largest = build_verlet_list(pos, n_fluid, domain, lists)
-    particles.position_at_build[:] = pos
+    copy_vectors(pos, particles.position_at_build)
     return largest
 
 
@@ -210,13 +247,13 @@ def evaluate_rates(particles, n, fluid, eos, domain, lists, terms):
 def compute_rates(particles, n, fluid, eos, domain, lists, terms):
     """Rates of the n fluid particles at the current state (position, velocity, density),
     and the boundary values of the solid particles n..; used once at start-up."""
-    particles.velocity_predicted[:] = particles.velocity
-    particles.density_predicted[:] = particles.density
+    copy_vectors(particles.velocity, particles.velocity_predicted)
+    copy_scalars(particles.density, particles.density_predicted)
     if terms.continuity is not None:
         equation_of_state(particles.density_predicted, particles.pressure_terms, n, eos)
     evaluate_rates(particles, n, fluid, eos, domain, lists, terms)
-    particles.velocity[:] = particles.velocity_predicted
-    particles.density[:] = particles.density_predicted
+    copy_vectors(particles.velocity_predicted, particles.velocity)
+    copy_scalars(particles.density_predicted, particles.density)
 
 
 @njit(cache=True)

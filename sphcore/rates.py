@@ -76,7 +76,7 @@ def pair_momentum(me, particles, j, dx, dy, uij, vij, fluid, stress):
     return fx, fy, w, gx, gy, r, inv_r
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, fastmath=PAIR_LOOP_FASTMATH)
 def _fluid_pair_sums(particles, me, thread, scratch, fluid, domain, lists, continuity,
                      stress, xsph_eps, transport_coef):
     """Sums (ax, ay, drho, drift x, drift y) of i over its fluid pairs j > i; j's shares go
@@ -118,7 +118,7 @@ def _fluid_pair_sums(particles, me, thread, scratch, fluid, domain, lists, conti
     return ax, ay, rate, sx, sy
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, fastmath=PAIR_LOOP_FASTMATH)
 def _side_pair_sums(particles, me, sums, fluid, domain, lists, continuity, stress, xsph_eps,
                     repulsion, transport_coef, mirror_walls):
     """``sums`` (ax, ay, drho, drift x, drift y) of i continued over its side list: solid

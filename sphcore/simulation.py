@@ -5,6 +5,7 @@ of steps (one sample interval each) in Numba; between chunks the driver samples 
 velocity for the steady-state test, stores the requested snapshots and logs progress.
 """
 
+import dataclasses
 import logging
 import math
 import time
@@ -14,7 +15,7 @@ import numpy as np
 
 from porescale.geometry import cylinder_cell
 
-from . import integrator
+from . import integrator, parameters
 from .boundaries import surface_distances
 from .eos import reference_pressure
 from .kernel import SUPPORT, w_quintic
@@ -70,105 +71,110 @@ _REMEDIES = {
 }
 
 
-@dataclass
-class Scheme:
-    """Numerical scheme and fluid, built from the ``fluid`` and ``sph`` config sections."""
+_RUN_CONTROL = parameters.defaults("run_control")
 
-    rest_density: float
-    viscosity: float
-    smoothing_length_ratio: float = 1.1
-    skin_ratio: float = 0.2
-    sort_by_cell: bool = False          # fluid particles back in lattice order at rebuilds
-    viscosity_softening: float = 0.01
-    gamma: float = 7.0
-    sound_speed: float | None = None
-    density_variation: float = 0.01
-    background_pressure: float = 0.0    # in units of P0
-    density: str = "continuity"         # continuity | summation
-    artificial_stress: bool = True
-    eps1: float = 0.2
-    eps2: float = 0.05
-    stress_exponent: int = 3
-    xsph: bool = True
-    xsph_eps: float = 0.3
-    transport_velocity: bool = False
-    transport_pressure: float = 1.0     # p_b in units of rho0 c_s^2
-    wall_repulsion: bool = True
-    repulsion_strength: float = 1.0
-    repulsion_cutoff_ratio: float = 0.5
-    repulsion_p1: float = 12.0
-    repulsion_p2: float = 4.0
-    no_slip: str = "adami"              # adami | quadratic (see boundaries)
-    no_slip_max_ratio: float = 6.0
-    no_slip_min_distance: float = 0.25  # in units of dx
-    time_step_mode: str = "auto"
-    fixed_time_step: float = 1.0e-4
-    max_time_step_factor: float = 2.0   # fixed dt allowed up to this x the automatic dt
-    allow_unstable: bool = False        # run a fixed dt beyond that anyway
-    cfl: float = 0.25
-    viscous_factor: float = 0.125
-    force_factor: float = 0.25
-    check_every: int = 10
-    max_density_deviation: float = 0.05
-    max_mach: float = 0.5
+
+@dataclass(slots=True)
+class Scheme:
+    """Numerical scheme and fluid: the ``fluid`` and ``sph`` config sections as flat fields
+    named after their keys (see :mod:`sphcore.parameters`; units as in its schema). No
+    defaults here: build one with :meth:`from_config` or :meth:`default`."""
+
+    fluid_density: float                    # rho0 [kg/m^3]
+    fluid_kinematic_viscosity: float        # nu [m^2/s]
+    smoothing_length_ratio: float           # h / dx
+    skin_ratio: float                       # Verlet-list skin / h
+    sort_by_cell: bool
+    viscosity_softening: float              # eta^2 / h^2
+    density: str                            # continuity | summation
+    equation_of_state_gamma: float
+    equation_of_state_sound_speed: object   # [m/s], or "auto"
+    equation_of_state_density_variation: float
+    equation_of_state_background_pressure: float   # [P0]
+    artificial_stress: bool
+    artificial_stress_eps1: float
+    artificial_stress_eps2: float
+    artificial_stress_exponent: int
+    xsph: bool
+    xsph_eps: float
+    transport_velocity: bool
+    transport_velocity_background_pressure: float  # [rho0 c_s^2]
+    wall_repulsion: bool
+    wall_repulsion_strength: float          # [V^2]
+    wall_repulsion_cutoff_ratio: float      # r0 / dx
+    wall_repulsion_p1: float
+    wall_repulsion_p2: float
+    no_slip_mode: str                       # adami | quadratic
+    no_slip_max_ratio: float
+    no_slip_min_distance: float             # [dx]
+    time_step_mode: str                     # auto | fixed
+    time_step_fixed: float                  # [s]
+    time_step_max_factor: float
+    time_step_allow_unstable: bool
+    time_step_cfl: float
+    time_step_viscous: float
+    time_step_force: float
+    guard_check_every: int                  # [steps]
+    guard_max_density_deviation: float
+    guard_max_mach: float
+
+    @property
+    def rest_density(self):
+        """rho0 [kg/m^3]."""
+        return self.fluid_density
+
+    @property
+    def viscosity(self):
+        """Kinematic viscosity nu [m^2/s]."""
+        return self.fluid_kinematic_viscosity
 
     @classmethod
     def from_config(cls, fluid, sph):
-        eos, stress = sph["equation_of_state"], sph["artificial_stress"]
-        rep, ts, guard = sph["wall_repulsion"], sph["time_step"], sph["guard"]
-        c = eos["sound_speed"]
-        return cls(
-            rest_density=fluid["density"], viscosity=fluid["kinematic_viscosity"],
-            smoothing_length_ratio=sph["smoothing_length_ratio"], skin_ratio=sph["skin_ratio"],
-            sort_by_cell=sph["sort_by_cell"],
-            viscosity_softening=sph["viscosity_softening"], gamma=eos["gamma"],
-            sound_speed=None if c == "auto" else float(c),
-            density_variation=eos["density_variation"],
-            background_pressure=eos["background_pressure"],
-            density=sph["density"],
-            artificial_stress=stress["enabled"], eps1=stress["eps1"], eps2=stress["eps2"],
-            stress_exponent=stress["exponent"],
-            xsph=sph["xsph"]["enabled"], xsph_eps=sph["xsph"]["eps"],
-            transport_velocity=sph["transport_velocity"]["enabled"],
-            transport_pressure=sph["transport_velocity"]["background_pressure"],
-            wall_repulsion=rep["enabled"], repulsion_strength=rep["strength"],
-            repulsion_cutoff_ratio=rep["cutoff_ratio"], repulsion_p1=rep["p1"],
-            repulsion_p2=rep["p2"],
-            no_slip=sph["no_slip"]["mode"], no_slip_max_ratio=sph["no_slip"]["max_ratio"],
-            no_slip_min_distance=sph["no_slip"]["min_distance"],
-            time_step_mode=ts["mode"], fixed_time_step=ts["fixed"],
-            max_time_step_factor=ts["max_factor"], allow_unstable=ts["allow_unstable"],
-            cfl=ts["cfl"],
-            viscous_factor=ts["viscous"], force_factor=ts["force"],
-            check_every=guard["check_every"],
-            max_density_deviation=guard["max_density_deviation"], max_mach=guard["max_mach"],
-        )
+        """From complete ``fluid`` and ``sph`` config sections (nested dicts)."""
+        fields = parameters.flat_fields(fluid, "fluid_") | parameters.flat_fields(sph)
+        names = {f.name for f in dataclasses.fields(cls)}
+        unknown, missing = sorted(set(fields) - names), sorted(names - set(fields))
+        if unknown or missing:
+            raise ValueError(f"Scheme.from_config: keys {unknown} are not allowed and keys "
+                             f"{missing} are missing; allowed: the keys of "
+                             f"{parameters.SCHEMA_PATH.name}")
+        return cls(**fields)
+
+    @classmethod
+    def default(cls, **changes):
+        """The schema's default scheme, with flat fields changed (e.g. ``xsph=False``)."""
+        return cls.from_config(parameters.defaults("fluid"),
+                               parameters.defaults("sph")).changed(**changes)
+
+    def changed(self, **changes):
+        """A copy with flat fields changed; an unknown field name is refused."""
+        names = {f.name for f in dataclasses.fields(self)}
+        unknown = sorted(set(changes) - names)
+        if unknown:
+            raise ValueError(f"Scheme fields {unknown} are not allowed; allowed: "
+                             f"{', '.join(sorted(names))}")
+        return dataclasses.replace(self, **changes)
 
 
-@dataclass
+@dataclass(slots=True)
 class Control:
-    """When to stop and what to record (config ``run_control``)."""
+    """When to stop and what to record: the ``run_control`` config section (defaults from
+    the schema, units as there) and the times [s] of the snapshots to keep."""
 
-    stop: str = "steady"            # steady | time | steps
-    end_time: float = 1.0           # [s], stop = time
-    steps: int = 6000               # stop = steps
-    max_time: float = 5.0           # [s], a steady run not steady by then fails
-    sample_interval: float = 0.01   # [s] between mean-velocity samples
-    steady_tolerance: float = 1.0e-4
-    steady_consecutive: int = 3
-    steady_window: int = 20         # samples in the relaxation fit
-    output_times: tuple = ()        # [s], multiples of sample_interval
-    progress_interval: float = 2.0  # wall seconds between progress lines
+    stop: str = _RUN_CONTROL["stop"]                      # steady | time | steps
+    end_time: float = _RUN_CONTROL["end_time"]            # [s], stop = time
+    steps: int = _RUN_CONTROL["steps"]                    # stop = steps
+    max_time: float = _RUN_CONTROL["max_time"]            # [s], a steady run fails after
+    sample_interval: float = _RUN_CONTROL["sample_interval"]   # [s]
+    steady_tolerance: float = _RUN_CONTROL["steady_tolerance"]
+    steady_consecutive: int = _RUN_CONTROL["steady_consecutive"]
+    steady_window: int = _RUN_CONTROL["steady_window"]    # samples in the relaxation fit
+    progress_interval: float = _RUN_CONTROL["progress_interval"]   # wall seconds
+    output_times: tuple = ()                              # [s], multiples of sample_interval
 
     @classmethod
     def from_config(cls, rc, output_times=()):
-        return cls(stop=rc["stop"], end_time=rc["end_time"], steps=rc["steps"],
-                   max_time=rc["max_time"], sample_interval=rc["sample_interval"],
-                   steady_tolerance=rc["steady_tolerance"],
-                   steady_consecutive=rc["steady_consecutive"],
-                   steady_window=rc["steady_window"],
-                   output_times=tuple(output_times),
-                   progress_interval=rc["progress_interval"])
+        return cls(**rc, output_times=tuple(output_times))
 
 
 @dataclass
@@ -199,10 +205,11 @@ class RunResult:
 
 def choose_sound_speed(scene, scheme):
     """Configured sound speed, or the Morris criterion for the scene's scales [m/s]."""
-    if scheme.sound_speed is not None:
-        return scheme.sound_speed
+    if scheme.equation_of_state_sound_speed != "auto":
+        return float(scheme.equation_of_state_sound_speed)
     c = morris_sound_speed(scene.velocity_scale, scene.length_scale, scheme.viscosity,
-                           math.hypot(*scene.body_force), scheme.density_variation)
+                           math.hypot(*scene.body_force),
+                           scheme.equation_of_state_density_variation)
     if not c > 0.0:
         raise ValueError(
             f"{scene.name}: the Morris criteria give sound speed {c} m/s because the scene has "
@@ -214,20 +221,20 @@ def choose_time_step(scene, scheme, sound_speed, sample_interval):
     """(dt [s], limits) with dt dividing the sample interval into whole steps."""
     h = scheme.smoothing_length_ratio * scene.spacing
     limits = time_step_limits(h, sound_speed, scene.velocity_scale, scheme.viscosity,
-                              math.hypot(*scene.body_force), scheme.cfl,
-                              scheme.viscous_factor, scheme.force_factor)
+                              math.hypot(*scene.body_force), scheme.time_step_cfl,
+                              scheme.time_step_viscous, scheme.time_step_force)
     if scheme.time_step_mode == "fixed":
-        dt = scheme.fixed_time_step
+        dt = scheme.time_step_fixed
         ratio = sample_interval / dt
         if abs(ratio - round(ratio)) > 1e-6 * ratio:
             raise ValueError(
                 f"sph.time_step.fixed = {dt} s does not divide run_control.sample_interval = "
                 f"{sample_interval} s into whole steps; choose a divisor")
         auto = min(limits.values())
-        if dt > scheme.max_time_step_factor * auto and not scheme.allow_unstable:
+        if dt > scheme.time_step_max_factor * auto and not scheme.time_step_allow_unstable:
             raise ValueError(
                 f"sph.time_step.fixed = {dt:g} s is not allowed for this scene; allowed: up to "
-                f"sph.time_step.max_factor = {scheme.max_time_step_factor:g} x the automatic "
+                f"sph.time_step.max_factor = {scheme.time_step_max_factor:g} x the automatic "
                 f"step {auto:.4g} s ({min(limits, key=limits.get)}-limited), the measured "
                 f"stable region; set sph.time_step.allow_unstable: true to run it anyway")
         if dt > auto:
@@ -244,13 +251,14 @@ def scheme_terms(scene, scheme, dt, sound_speed, p0):
     dx = scene.spacing
     h = scheme.smoothing_length_ratio * dx
     v_scale = max(scene.velocity_scale, 1e-30)
-    stress = ArtificialStress(float(scheme.eps2), int(scheme.stress_exponent),
+    stress = ArtificialStress(float(scheme.artificial_stress_eps2),
+                              int(scheme.artificial_stress_exponent),
                               float(1.0 / w_quintic(dx, h)))
-    repulsion = WallRepulsion(float(scheme.repulsion_strength * v_scale**2),
-                              float(scheme.repulsion_cutoff_ratio * dx),
-                              float(scheme.repulsion_p1), float(scheme.repulsion_p2))
-    transport = float(0.5 * dt * scheme.transport_pressure * scheme.rest_density
-                      * sound_speed**2)
+    repulsion = WallRepulsion(float(scheme.wall_repulsion_strength * v_scale**2),
+                              float(scheme.wall_repulsion_cutoff_ratio * dx),
+                              float(scheme.wall_repulsion_p1), float(scheme.wall_repulsion_p2))
+    transport = float(0.5 * dt * scheme.transport_velocity_background_pressure
+                      * scheme.rest_density * sound_speed**2)
     walls = MirrorWalls(float(scene.u_wall_bottom), float(scene.u_wall_top))
     return Terms(
         continuity=None if scheme.density == "summation" else True,
@@ -266,7 +274,7 @@ def surface_no_slip(scene, scheme):
     """The :class:`SurfaceNoSlip` of a scene with solid particles and the quadratic no-slip,
     else None (Adami's no-slip, or no solid). Solids never move, so their depths are taken
     once."""
-    if scheme.no_slip == "adami" or scene.n_solid == 0:
+    if scheme.no_slip_mode == "adami" or scene.n_solid == 0:
         return None
     raster = np.ascontiguousarray(scene.surface_distance, dtype=np.float64)
     spacing = float(scene.surface_spacing)
@@ -313,19 +321,22 @@ class Solver:
             np.vstack([scene.positions, scene.solid_positions]),
             np.vstack([scene.velocities, np.zeros_like(scene.solid_positions)]),
             np.full(self.n_total, scheme.rest_density))
-        p0 = reference_pressure(self.sound_speed, scheme.rest_density, scheme.gamma)
+        p0 = reference_pressure(self.sound_speed, scheme.rest_density,
+                                scheme.equation_of_state_gamma)
         self.fluid = Fluid(float(scheme.rest_density * dx * dx), float(h),
                            float(scheme.viscosity), float(scheme.viscosity_softening * h * h),
                            float(scene.body_force[0]), float(scene.body_force[1]))
-        self.eos = EquationOfState(float(scheme.rest_density), float(p0), float(scheme.gamma),
-                                   float(scheme.eps1 if scheme.artificial_stress else 0.0),
-                                   float(scheme.background_pressure * p0))
+        self.eos = EquationOfState(
+            float(scheme.rest_density), float(p0), float(scheme.equation_of_state_gamma),
+            float(scheme.artificial_stress_eps1 if scheme.artificial_stress else 0.0),
+            float(scheme.equation_of_state_background_pressure * p0))
         self.domain = Domain(float(scene.lx), float(scene.ly), bool(scene.periodic_x),
                              bool(scene.periodic_y), bool(scene.wall_bottom),
                              bool(scene.wall_top))
         self.terms = scheme_terms(scene, scheme, self.dt, self.sound_speed, p0)
-        self.guard = Guard(int(scheme.check_every), float(scheme.max_density_deviation),
-                           float(scheme.max_mach * self.sound_speed),
+        self.guard = Guard(int(scheme.guard_check_every),
+                           float(scheme.guard_max_density_deviation),
+                           float(scheme.guard_max_mach * self.sound_speed),
                            np.ascontiguousarray(scene.solid_raster, dtype=np.bool_),
                            float(scene.raster_spacing))
         self._validate_output_times()
@@ -502,7 +513,7 @@ def jit_warmup(*schemes, scenes=("channel", "cell")):
     quiet = log.level
     log.setLevel(logging.WARNING)
     try:
-        for scheme in schemes or (Scheme(rest_density=1000.0, viscosity=1.0e-6),):
+        for scheme in schemes or (Scheme.default(),):
             for kind in scenes:
                 Solver(makers[kind](), scheme, control).run()
     finally:

@@ -25,9 +25,7 @@ def study_scheme(config, **overrides):
     from sphcore.simulation import Scheme
 
     s = Scheme.from_config(config["fluid"], scheme_config(config, config["study_scheme"]))
-    for k, v in overrides.items():
-        setattr(s, k, v)
-    return s
+    return s.changed(**overrides)
 
 
 def rates(solver):

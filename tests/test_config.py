@@ -1,6 +1,8 @@
 import copy
+from pathlib import Path
 
 import pytest
+import yaml
 
 from porescale import config as study_config
 
@@ -112,3 +114,205 @@ def test_json_writer_drops_values_not_computed(tmp_path):
     with pytest.raises(ValueError, match="not a finite number"):
         io.write_json(path, {"errors": [1.0, float("nan")]})
     assert io.read_json(path) == {"a": 1.0, "nested": {"c": 2}}   # old file untouched
+
+
+# --- the schema as the one source of every key's default, unit and description ----------
+
+ROOT = Path(__file__).resolve().parents[1]
+# partial overrides of `sph`, one per scheme name: their leaves are those of
+# $defs/sph_overrides, whose defaults are the base scheme's (the value a key keeps when an
+# override does not set it), so these sections are checked for descriptions, not defaults
+OVERRIDE_SECTIONS = ("schemes", "channel_overrides")
+# optional keys that config.yaml does not set: unset, they take the value their description
+# names, so they have no default of their own
+WITHOUT_DEFAULT = {
+    "cells.sph.run_control.sample_interval",     # run_control.sample_interval
+    "media.run_control.sample_interval",         # run_control.sample_interval
+    "stability.measured_region.force_number",    # not recorded
+}
+
+
+NO_DEFAULT = "<no default in the schema>"
+
+
+def _pointer(schema, ref):
+    node = schema
+    for part in ref.removeprefix("#/").split("/"):
+        node = node[part]
+    return node
+
+
+def _merge(a, b):
+    """Two schema nodes that both apply (allOf): properties merged key by key."""
+    out = {**a, **{k: v for k, v in b.items() if k not in ("properties", "required")}}
+    props = dict(a.get("properties", {}))
+    for key, node in b.get("properties", {}).items():
+        props[key] = _merge(props[key], node) if key in props else node
+    if props:
+        out["properties"] = props
+    required = list(a.get("required", [])) + list(b.get("required", []))
+    if required:
+        out["required"] = sorted(set(required))
+    return out
+
+
+def _resolve(schema, node):
+    """``node`` with its $ref followed (its siblings kept: they win) and its allOf merged."""
+    node = dict(node)
+    while "$ref" in node:
+        node = {**_pointer(schema, node.pop("$ref")), **node}
+    for part in node.pop("allOf", []):
+        node = _merge(node, _resolve(schema, part))
+    return node
+
+
+def _children(schema, node):
+    """{key: resolved child node} of an object node; a map (``schemes``) has the one child
+    ``*``, its additionalProperties."""
+    if "properties" in node:
+        return {k: _resolve(schema, v) for k, v in node["properties"].items()}
+    if isinstance(node.get("additionalProperties"), dict):
+        return {"*": _resolve(schema, node["additionalProperties"])}
+    return {}
+
+
+def _leaves(schema, node=None, path=""):
+    """(dotted key path, resolved node, required by its parent) of every leaf property."""
+    node = _resolve(schema, schema) if node is None else node
+    required = set(node.get("required", []))
+    for key, child in _children(schema, node).items():
+        sub = f"{path}{key}"
+        if _children(schema, child):
+            yield from _leaves(schema, child, sub + ".")
+        else:
+            yield sub, child, key in required
+
+
+def _defaults(schema, node=None, path=""):
+    """The schema's defaults as a nested dict (the override sections left out)."""
+    node = _resolve(schema, schema) if node is None else node
+    out = {}
+    for key, child in _children(schema, node).items():
+        sub = f"{path}{key}"
+        if sub in OVERRIDE_SECTIONS or sub in WITHOUT_DEFAULT:
+            continue
+        out[key] = (_defaults(schema, child, sub + ".") if "properties" in child
+                    else child.get("default", NO_DEFAULT))
+    return out
+
+
+def _study_config():
+    with open(ROOT / "config" / "config.yaml") as f:
+        return yaml.safe_load(f)
+
+
+def _differences(expected, actual, path=""):
+    """Key paths where two nested dicts differ in a key, a value or a value's type."""
+    out = []
+    for key in sorted(set(expected) | set(actual)):
+        sub = f"{path}{key}"
+        if key not in actual:
+            out.append(f"{sub}: in config.yaml, no default in the schema")
+        elif key not in expected:
+            out.append(f"{sub}: default {actual[key]!r} in the schema, not in config.yaml")
+        elif isinstance(expected[key], dict) and isinstance(actual[key], dict):
+            out.extend(_differences(expected[key], actual[key], sub + "."))
+        elif (expected[key] != actual[key] or type(expected[key]) is not type(actual[key])
+              or (isinstance(expected[key], list)
+                  and [type(v) for v in expected[key]] != [type(v) for v in actual[key]])):
+            out.append(f"{sub}: config.yaml {expected[key]!r}, schema default "
+                       f"{actual[key]!r}")
+    return out
+
+
+def test_every_leaf_has_a_description_a_unit_and_a_default():
+    schema = study_config.load_schema()
+    leaves = list(_leaves(schema))
+    paths = {p for p, _, _ in leaves}
+    # the walk reaches the solver's definitions: sph's leaves are those of sph_overrides
+    assert {"sph.time_step.cfl", "fluid.density", "run_control.stop",
+            "schemes.*.no_slip.mode", "media.fem.refinement"} <= paths
+    problems = []
+    for path, node, required in leaves:
+        text = node.get("description")
+        if not (isinstance(text, str) and text.strip() and "\n" not in text.strip()):
+            problems.append(f"{path}: no one-line description ({text!r})")
+        unit = node.get("unit")
+        if not (isinstance(unit, str) and unit.strip()):
+            problems.append(f"{path}: no unit ({unit!r})")
+        if path in WITHOUT_DEFAULT:
+            if required or "default" in node or "unset:" not in (text or ""):
+                problems.append(f"{path}: listed as without default, so must be optional, "
+                                f"have none and say in its description what applies unset")
+        elif "default" not in node:
+            problems.append(f"{path}: no default")
+    assert not problems, "schema leaves:\n  " + "\n  ".join(problems)
+    assert WITHOUT_DEFAULT <= paths, f"not leaves of the schema: {WITHOUT_DEFAULT - paths}"
+
+
+def test_every_section_of_the_study_schema_is_described():
+    # object properties too (the solver's nested objects excepted: its file describes them
+    # by their leaves)
+    with open(study_config.SCHEMA_PATH) as f:
+        schema = yaml.safe_load(f)
+    missing = []
+
+    def walk(node, path):
+        for key, child in node.get("properties", {}).items():
+            if not str(child.get("description", "")).strip():
+                missing.append(f"{path}{key}")
+            walk(child, f"{path}{key}.")
+
+    walk(schema, "")
+    assert not missing, "no description: " + ", ".join(missing)
+
+
+def test_schema_defaults_are_the_study_configuration():
+    schema = study_config.load_schema()
+    cfg = _study_config()
+    defaults = _defaults(schema)
+    expected = {k: v for k, v in cfg.items() if k not in OVERRIDE_SECTIONS}
+    problems = _differences(expected, defaults)
+    assert not problems, ("schema defaults and config/config.yaml differ:\n  "
+                          + "\n  ".join(problems))
+    # every section of the file is covered: each either has defaults or is an override
+    assert set(cfg) == set(defaults) | set(OVERRIDE_SECTIONS)
+    # the defaults alone make a valid configuration (with the file's named overrides)
+    full = dict(copy.deepcopy(defaults), **{k: cfg[k] for k in OVERRIDE_SECTIONS})
+    assert study_config.validate(full)
+
+
+def test_every_key_of_the_study_configuration_has_a_described_property():
+    schema = study_config.load_schema()
+    problems = []
+
+    def walk(values, node, path):
+        children = _children(schema, node)
+        for key, value in values.items():
+            sub = f"{path}{key}"
+            child = children.get(key, children.get("*"))
+            if child is None:
+                problems.append(f"{sub}: no property in the schema")
+            elif isinstance(value, dict):
+                walk(value, child, sub + ".")
+            elif not str(child.get("description", "")).strip():
+                problems.append(f"{sub}: no description in the schema")
+
+    walk(_study_config(), _resolve(schema, schema), "")
+    assert not problems, "config/config.yaml keys:\n  " + "\n  ".join(problems)
+
+
+def test_schema_walk_reports_a_missing_default_by_key_path():
+    # the checks above name the key: a default removed, or changed, shows as its path
+    schema = study_config.load_schema()
+    del schema["properties"]["cells"]["properties"]["lattice_fem"]["properties"][
+        "max_size"]["default"]
+    cfg = _study_config()
+    expected = {k: v for k, v in cfg.items() if k not in OVERRIDE_SECTIONS}
+    assert _differences(expected, _defaults(schema)) == [
+        f"cells.lattice_fem.max_size: config.yaml 1.33e-05, schema default '{NO_DEFAULT}'"]
+    schema = study_config.load_schema()
+    schema["properties"]["media"]["properties"]["berea"]["properties"]["voxel_size"][
+        "default"] = 5.0e-6
+    diff = _differences(expected, _defaults(schema))
+    assert diff == ["media.berea.voxel_size: config.yaml 5.345e-06, schema default 5e-06"]

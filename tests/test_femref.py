@@ -3,6 +3,7 @@ import pytest
 
 from femref.cells import cell_measures, profiles, richardson
 from femref.mesh import mesh_cell, read_msh
+import femref.media
 import femref.stokes as stokes
 from femref.stokes import (periodic_map, solve_sparse, solve_stokes, superficial_velocity,
                            velocity_on_points)
@@ -240,3 +241,29 @@ def test_vtu_export_round_trip(cylinder_solution, tmp_path):
     assert np.allclose(back.points[:, :2], bx.doflocs[:, nodes].T, rtol=0, atol=1e-15)
     assert np.array_equal(back.point_data["velocity"][:, 0], ux[nodes])
     assert np.all(np.isfinite(back.point_data["pressure"]))
+
+
+def test_raster_ladder_extrapolates_to_the_smooth_medium(monkeypatch):
+    # k on rasters of pixel size h with a second-order staircase error: k = k0 (1 - 3 h^2 / L^2)
+    def solve_level(geometry, sizes, fem_cfg, fluid, body_force, order):
+        k = 1e-10 * (1.0 - 3.0 * (geometry.lx / L) ** 2)
+        return {"k_darcy": k, "dofs": 1, "mesh_s": 0.0, "assembly_s": 0.0, "solve_s": 0.0,
+                "wall_s": 1.0, "force_balance_rel": 0.0}, None
+
+    monkeypatch.setattr(femref.media, "solve_level", solve_level)
+    fem_cfg = {"size": 5e-5, "surface_size": 2.5e-5, "corner_size": 5e-6}
+    rasters = [(PeriodicCell(L / 2**k, L / 2**k, (), name="medium"), L / 32 / 2**k, 32 * 2**k)
+               for k in range(3)]
+    fem = femref.media.raster_ladder(rasters, fem_cfg, {"kinematic_viscosity": NU}, 2)
+    assert fem["raster_order"] == pytest.approx(2.0)
+    assert fem["k_darcy"] == pytest.approx(1e-10)
+    assert fem["k_pixels"] == fem["k_rasters"][0] and fem["rasters"] == [32, 64, 128]
+    assert fem["u_superficial_per_force"] == pytest.approx(1e-10 / NU)
+    assert fem["wall_s"] == 3.0
+
+
+def test_medium_mesh_sizes_follow_the_pixels():
+    fem_cfg = {"size": 5e-5, "surface_size": 2.5e-5, "corner_size": 5e-6}
+    assert femref.media.medium_mesh_sizes(fem_cfg) == fem_cfg
+    fine = femref.media.medium_mesh_sizes(fem_cfg, spacing=1e-5, refinement=2.0)
+    assert fine == pytest.approx({"size": 1e-5, "surface_size": 2.5e-6, "corner_size": 5e-7})

@@ -21,7 +21,8 @@ def test_study_scheme_uses_the_transport_velocity(config):
 def test_transport_velocity_is_zero_on_a_lattice_and_restores_a_displaced_particle(config):
     scene = scenes.periodic_box(16, 1e-3)
     dx = scene.spacing
-    scheme = _scheme(config, sound_speed=0.05, xsph=False, artificial_stress=False)
+    scheme = _scheme(config, equation_of_state_sound_speed=0.05, xsph=False,
+                     artificial_stress=False)
     solver = Solver(scene, scheme, Control(stop="steps", steps=1, sample_interval=1e-3))
     _, _, drift = _rates(solver)
     uniform = np.abs(drift).max()
@@ -109,7 +110,7 @@ def test_coarse_cell_permeability_and_profiles_close_to_fem(config, name):
     assert record["u_superficial"] == pytest.approx(
         scene.extra["lattice_porosity"] * record["u_intrinsic"], rel=1e-12)
     assert record["scatter"] < SCATTER_BOUND
-    assert record["max_density_deviation"] < scheme.max_density_deviation
+    assert record["max_density_deviation"] < scheme.guard_max_density_deviation
     # every fluid particle stayed out of the solid (the guard would have stopped the run)
     assert not CELLS[name]().solid_mask(final.positions[:, 0], final.positions[:, 1]).any()
     assert len(history["time"]) == len(history["mean_u"]) > 10
@@ -253,7 +254,8 @@ def _solid_values(config, scene, mode):
     from sphcore import boundaries
     from sphcore.kernel import norm_2d
 
-    solver = Solver(scene, _scheme(config, no_slip="adami" if mode == "adami" else "quadratic"),
+    no_slip = "adami" if mode == "adami" else "quadratic"
+    solver = Solver(scene, _scheme(config, no_slip_mode=no_slip),
                     Control(stop="steps", steps=1, sample_interval=1e-3))
     solver.rebuild_neighbours()
     solver.compute_rates()
@@ -274,7 +276,7 @@ def test_surface_distances_are_looked_up_at_every_fluid_neighbour_of_the_solid_o
     from sphcore.boundaries import fluid_surface_distances, surface_distances
 
     scene = porous_cell(cylinder_cell(0.564e-3), 32, 0.2, 1e-6, 1.1)
-    solver = Solver(scene, _scheme(config, no_slip="quadratic"),
+    solver = Solver(scene, _scheme(config, no_slip_mode="quadratic"),
                     Control(stop="steps", steps=1, sample_interval=1e-3))
     n, pos = scene.n_fluid, solver.particles.position
     solver.rebuild_neighbours()
@@ -392,8 +394,9 @@ def test_disordered_particles_do_not_raise_the_effective_viscosity(config):
     lattice = scenes.lattice(n, n, dx)
     rng = np.random.default_rng(1)
     shaken = np.mod(lattice + rng.uniform(-0.3, 0.3, lattice.shape) * dx, side)
-    loose = study_scheme(config, sort_by_cell=False)
-    loose.max_density_deviation, loose.max_mach = 0.5, 5.0    # the shaken start is violent
+    # the shaken start is violent
+    loose = study_scheme(config, sort_by_cell=False, guard_max_density_deviation=0.5,
+                         guard_max_mach=5.0)
     box = scenes.Scene(name="glass", positions=shaken, velocities=np.zeros_like(shaken),
                        spacing=dx, lx=side, ly=side, periodic_x=True, periodic_y=True,
                        wall_bottom=False, wall_top=False, velocity_scale=1e-3,

@@ -223,7 +223,8 @@ def test_channel_scheme_without_the_unneeded_terms_gives_the_same_channel_flow(c
 
 def test_divergence_guard_stops_blow_up(config):
     scene = scenes.poiseuille_channel(16, 1e-3, 0.02, 1e-6)
-    s = _scheme(config, time_step_mode="fixed", fixed_time_step=5e-3, allow_unstable=True)
+    s = _scheme(config, time_step_mode="fixed", time_step_fixed=5e-3,
+                time_step_allow_unstable=True)
     solver = Solver(scene, s, Control(stop="steps", steps=2000, sample_interval=1e-2))
     with pytest.raises(SimulationDiverged) as err:
         solver.run()
@@ -292,7 +293,7 @@ def test_steady_detector_refuses_a_window_the_fit_cannot_use(window):
 
 def test_fixed_dt_must_divide_the_sample_interval(config):
     scene = scenes.poiseuille_channel(16, 1e-3, 0.02, 1e-6)
-    s = _scheme(config, time_step_mode="fixed", fixed_time_step=3e-4)
+    s = _scheme(config, time_step_mode="fixed", time_step_fixed=3e-4)
     with pytest.raises(ValueError, match="sph.time_step.fixed"):
         Solver(scene, s, Control(sample_interval=1e-2))
 
@@ -338,7 +339,8 @@ def test_background_pressure_and_summation_density_leave_a_lattice_at_rest(confi
     scene = scenes.periodic_box(16, 1e-3)
     with pytest.raises(ValueError, match="sound_speed"):
         Solver(scene, _scheme(config), Control(stop="steps", steps=5, sample_interval=1e-3))
-    s = _scheme(config, background_pressure=1.0, density="summation", sound_speed=0.05)
+    s = _scheme(config, equation_of_state_background_pressure=1.0, density="summation",
+                equation_of_state_sound_speed=0.05)
     solver = Solver(scene, s, Control(stop="steps", steps=5, sample_interval=1e-3))
     result = solver.run()
     assert np.abs(result.velocities).max() < 1e-15
@@ -466,10 +468,10 @@ def test_a_clumped_initial_state_is_refused_before_any_step(config):
 
 def test_fixed_time_step_beyond_the_stable_region_is_refused(config):
     scene = scenes.poiseuille_channel(16, 1e-3, 0.02, 1e-6)
-    s = _scheme(config, time_step_mode="fixed", fixed_time_step=2e-3)   # ~5x automatic
+    s = _scheme(config, time_step_mode="fixed", time_step_fixed=2e-3)   # ~5x automatic
     with pytest.raises(ValueError, match="sph.time_step.fixed = 0.002 s is not allowed"):
         Solver(scene, s, Control(sample_interval=1e-2))
-    s.allow_unstable = True
+    s.time_step_allow_unstable = True
     Solver(scene, s, Control(sample_interval=1e-2))        # forced: prepared, not refused
 
 

@@ -40,3 +40,36 @@ def test_lint_and_format():
     fmt = subprocess.run([sys.executable, "-m", "snakefmt", "--check", "Snakefile",
                           "workflow/rules"], cwd=ROOT, capture_output=True, text=True)
     assert fmt.returncode == 0, fmt.stderr
+
+
+def test_cell_geometry_params_hold_only_the_cells_keys(config):
+    from porescale import params
+    from porescale.config import regular_cell
+
+    geometry = params.cell_geometry(config, "cylinder")
+    assert set(geometry["cells"]) == {"size", "cylinder", "porosity_tolerance"}
+    assert regular_cell(geometry, "cylinder").porosity == regular_cell(config,
+                                                                       "cylinder").porosity
+
+
+def test_run_control_overrides_and_averaging(config):
+    from porescale import params
+
+    cells = config["cells"]["sph"]
+    rc = params.run_control_with(config, cells["run_control"])
+    assert rc == {**config["run_control"], **cells["run_control"]}
+    assert set(params.averaging(cells)) == {"average_time", "min_average_time",
+                                            "average_tolerance"}
+
+
+def test_report_words_come_from_the_config(config):
+    # the report's text of the FEM acceptance and the Berea staircase, from config and data
+    import runpy
+
+    report = runpy.run_path(str(ROOT / "workflow" / "scripts" / "report.py"),
+                            run_name="not_a_job", )
+    assert "dt = 0.0001 s" in report["time_step_words"]({"time_step": {"mode": "fixed",
+                                                                       "fixed": 1e-4}})
+    media = {"berea": {"fem": {"rasters": [32, 64, 128], "k_pixels": 0.9, "k_darcy": 1.0}}}
+    words = report["berea_fem_words"](media, 32)
+    assert "2x and 4x finer" in words and "-10% at 32 pixels" in words

@@ -29,11 +29,8 @@ rule benchmark_sph_channel:
         "../scripts/benchmark_sph_channel.py"
 
 
-rule sph_channel_fixed_steps:
+use rule sph_channel as sph_channel_fixed_steps with:
     # the paper's own settings: fixed dt (paper scheme) and a fixed number of steps
-    input:
-        script=workflow.source_path("../scripts/sph_channel.py"),
-        jit=SPH_JIT,
     output:
         record="results/benchmark/{flow}_{scheme}_n{resolution}_fixed_steps.json",
         profiles="results/benchmark/{flow}_{scheme}_n{resolution}_fixed_steps_profiles.csv",
@@ -42,30 +39,12 @@ rule sph_channel_fixed_steps:
         "results/logs/benchmark/{flow}_{scheme}_n{resolution}_fixed_steps.log",
     benchmark:
         "results/benchmarks/benchmark/{flow}_{scheme}_n{resolution}_fixed_steps.tsv"
-    conda:
-        "../envs/study.yaml"
-    threads: 2
-    resources:
-        mem_mb=1000,
-        runtime=30,
     params:
-        fluid=config["fluid"],
-        sph=lambda w: sph_scheme(w.scheme, "channel"),
-        scheme_differences=lambda w: study_config.scheme_differences(
-            config, w.scheme, "channel"
-        ),
         run_control=dict(
             config["run_control"],
             stop="steps",
             steps=config["benchmark"]["paper_steps"],
         ),
-        flow_params=lambda w: VAL[w.flow],
-        width=VAL["width"],
-        output_times=VAL["output_times"],
-        series_terms=VAL["series_terms"],
-        code=sph_code("validation.py"),
-    script:
-        "../scripts/sph_channel.py"
 
 
 rule runtime_vs_error:

@@ -3,6 +3,10 @@
 CELL_SPH = config["cells"]["sph"]
 
 
+wildcard_constraints:
+    ratio=r"[0-9.]+",
+
+
 rule sph_cell:
     input:
         script=workflow.source_path("../scripts/sph_cell.py"),
@@ -16,8 +20,6 @@ rule sph_cell:
         "results/logs/sph/cells/{cell}_n{resolution}.log",
     benchmark:
         "results/benchmarks/sph/cells/{cell}_n{resolution}.tsv"
-    wildcard_constraints:
-        cell="|".join(CELLS),
     conda:
         "../envs/study.yaml"
     threads: 2
@@ -25,18 +27,14 @@ rule sph_cell:
         mem_mb=2000,
         runtime=lambda w: 10 + int(w.resolution) ** 3 // 60000,
     params:
-        geometry=lambda w: {
-            "size": config["cells"]["size"],
-            w.cell: config["cells"][w.cell],
-            "porosity_tolerance": config["cells"]["porosity_tolerance"],
-        },
+        geometry=lambda w: job_params.cell_geometry(config, w.cell),
         body_force=config["cells"]["body_force"],
         profile_points=config["cells"]["profile_points"],
         fluid=config["fluid"],
         sph=sph_scheme(STUDY_SCHEME),
         scheme_name=STUDY_SCHEME,
-        run_control=run_control_with(CELL_SPH["run_control"]),
-        averaging=averaging(CELL_SPH),
+        run_control=job_params.run_control_with(config, CELL_SPH["run_control"]),
+        averaging=job_params.averaging(CELL_SPH),
         profile_snapshots=CELL_SPH["profile_snapshots"],
         min_throat_spacings=CELL_SPH["min_throat_spacings"],
         code=SPH_CODE,
@@ -55,27 +53,10 @@ use rule sph_cell as sph_cell_smoothing with:
         "results/logs/sph/cells/{cell}_n{resolution}_h{ratio}.log",
     benchmark:
         "results/benchmarks/sph/cells/{cell}_n{resolution}_h{ratio}.tsv"
-    wildcard_constraints:
-        cell="|".join(CELLS),
-        ratio=r"[0-9.]+",
     params:
-        geometry=lambda w: {
-            "size": config["cells"]["size"],
-            w.cell: config["cells"][w.cell],
-            "porosity_tolerance": config["cells"]["porosity_tolerance"],
-        },
-        body_force=config["cells"]["body_force"],
-        profile_points=config["cells"]["profile_points"],
-        fluid=config["fluid"],
         sph=lambda w: dict(
             sph_scheme(STUDY_SCHEME), smoothing_length_ratio=float(w.ratio)
         ),
-        scheme_name=STUDY_SCHEME,
-        run_control=run_control_with(CELL_SPH["run_control"]),
-        averaging=averaging(CELL_SPH),
-        profile_snapshots=CELL_SPH["profile_snapshots"],
-        min_throat_spacings=CELL_SPH["min_throat_spacings"],
-        code=SPH_CODE,
 
 
 rule fem_cell_lattice:
@@ -87,8 +68,6 @@ rule fem_cell_lattice:
         "results/logs/fem/{cell}_lattice_n{resolution}.log",
     benchmark:
         "results/benchmarks/fem/{cell}_lattice_n{resolution}.tsv"
-    wildcard_constraints:
-        cell="|".join(CELLS),
     conda:
         "../envs/study.yaml"
     threads: 1
@@ -96,11 +75,7 @@ rule fem_cell_lattice:
         mem_mb=4000,
         runtime=20,
     params:
-        geometry=lambda w: {
-            "size": config["cells"]["size"],
-            w.cell: config["cells"][w.cell],
-            "porosity_tolerance": config["cells"]["porosity_tolerance"],
-        },
+        geometry=lambda w: job_params.cell_geometry(config, w.cell),
         body_force=config["cells"]["body_force"],
         mesh=config["cells"]["lattice_fem"],
         order=config["fem"]["order"],
@@ -133,8 +108,6 @@ rule compare_cell:
         table="results/cells/{cell}.csv",
     log:
         "results/logs/cells/{cell}_compare.log",
-    wildcard_constraints:
-        cell="|".join(CELLS),
     conda:
         "../envs/study.yaml"
     params:

@@ -1,6 +1,8 @@
 import sys
 from pathlib import Path
 
+from porescale import params as job_params
+
 # Validate the configuration once, before any job is scheduled.
 study_config.validate(config)
 
@@ -48,25 +50,7 @@ def sph_code(*drivers):
 SPH_CODE = sph_code("averaging.py")
 
 
-def run_control_with(overrides):
-    """The top-level run_control with a section's overrides (cells, media) applied."""
-    rc = dict(config["run_control"])
-    rc.update(overrides)
-    return rc
-
-
-def averaging(section):
-    """The time-averaging settings of a section (cells.sph, media): the keyword arguments
-    of porescale.averaging.porous_flow."""
-    return {
-        key: section[key]
-        for key in ("average_time", "min_average_time", "average_tolerance")
-    }
-
-
-SMOOTHING_CHECK = config["cells"]["sph"].get(
-    "smoothing_check", {"cells": [], "resolutions": [], "smoothing_length_ratio": 1.0}
-)
+SMOOTHING_CHECK = job_params.smoothing_check(config)
 
 
 def smoothing_check_runs(cell):
@@ -77,3 +61,13 @@ def smoothing_check_runs(cell):
         f"results/sph/cells/{cell}_n{n}_h{SMOOTHING_CHECK['smoothing_length_ratio']:g}.json"
         for n in SMOOTHING_CHECK["resolutions"]
     ]
+
+
+def sph_medium_geometry(wildcards):
+    """The medium an SPH run is on: the SPH raster's, or at a finer lattice (the resolution
+    check) for the Berea model the smoothed field thresholded on that raster (the FEM
+    reference is the smooth iso-line either way), for the random medium the same discs.
+    """
+    if wildcards.medium == "berea" and "resolution" in wildcards.keys():
+        return f"results/media/berea/geometry_n{wildcards.resolution}.npz"
+    return f"results/media/{wildcards.medium}/geometry.npz"

@@ -5,6 +5,10 @@ CELLS = ["square", "cylinder"]
 FEM_CODE = source_fingerprint(Path(workflow.basedir) / "femref")
 
 
+wildcard_constraints:
+    cell="|".join(CELLS),
+
+
 rule fem_cell:
     input:
         script=workflow.source_path("../scripts/fem_cell.py"),
@@ -18,8 +22,6 @@ rule fem_cell:
         "results/logs/fem/{cell}.log",
     benchmark:
         "results/benchmarks/fem/{cell}.tsv"
-    wildcard_constraints:
-        cell="|".join(CELLS),
     conda:
         "../envs/study.yaml"
     threads: 1
@@ -27,14 +29,10 @@ rule fem_cell:
         mem_mb=4000,
         runtime=20,
     params:
-        geometry=lambda w: {
-            "size": config["cells"]["size"],
-            w.cell: config["cells"][w.cell],
-            "porosity_tolerance": config["cells"]["porosity_tolerance"],
-        },
+        geometry=lambda w: job_params.cell_geometry(config, w.cell),
         body_force=config["cells"]["body_force"],
         profile_points=config["cells"]["profile_points"],
-        fem={k: v for k, v in config["fem"].items() if k != "square_array"},
+        fem=job_params.fem_settings(config),
         fluid=config["fluid"],
         code=FEM_CODE,
     script:
@@ -78,7 +76,7 @@ rule fem_square_array:
         runtime=20,
     params:
         sweep=config["fem"]["square_array"],
-        fem={k: v for k, v in config["fem"].items() if k != "square_array"},
+        fem=job_params.fem_settings(config),
         fluid=config["fluid"],
         cell_size=config["cells"]["size"],
         code=FEM_CODE,

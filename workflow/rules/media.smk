@@ -6,6 +6,11 @@ MED = config["media"]
 PROJECT_ROOT = Path(workflow.basedir)
 
 
+wildcard_constraints:
+    medium="|".join(MEDIA),
+    force=r"[0-9.]+",
+
+
 rule medium_berea:
     input:
         script=workflow.source_path("../scripts/medium_berea.py"),
@@ -94,8 +99,6 @@ rule fem_medium:
         "results/logs/media/{medium}_fem.log",
     benchmark:
         "results/benchmarks/media/{medium}_fem.tsv"
-    wildcard_constraints:
-        medium="|".join(MEDIA),
     conda:
         "../envs/study.yaml"
     threads: 1
@@ -115,7 +118,7 @@ rule sph_medium:
     input:
         script=workflow.source_path("../scripts/sph_medium.py"),
         jit=SPH_JIT,
-        geometry="results/media/{medium}/geometry.npz",
+        geometry=sph_medium_geometry,
     output:
         record="results/media/{medium}/sph_b{force}.json",
         history="results/media/{medium}/sph_b{force}_history.csv",
@@ -124,9 +127,6 @@ rule sph_medium:
         "results/logs/media/{medium}_sph_b{force}.log",
     benchmark:
         "results/benchmarks/media/{medium}_sph_b{force}.tsv"
-    wildcard_constraints:
-        medium="|".join(MEDIA),
-        force=r"[0-9.]+",
     conda:
         "../envs/study.yaml"
     threads: 2
@@ -138,25 +138,15 @@ rule sph_medium:
         fluid=config["fluid"],
         sph=sph_scheme(STUDY_SCHEME),
         scheme_name=STUDY_SCHEME,
-        run_control=run_control_with(MED["run_control"]),
-        averaging=averaging(MED),
+        run_control=job_params.run_control_with(config, MED["run_control"]),
+        averaging=job_params.averaging(MED),
         code=SPH_CODE,
     script:
         "../scripts/sph_medium.py"
 
 
-rule sph_medium_resolution:
-    # the same medium at a finer SPH lattice, at the first body force: for the Berea model the
-    # smoothed field thresholded on that raster (the FEM reference is the smooth iso-line
-    # either way), for the random medium the same discs
-    input:
-        script=workflow.source_path("../scripts/sph_medium.py"),
-        jit=SPH_JIT,
-        geometry=lambda w: (
-            f"results/media/berea/geometry_n{w.resolution}.npz"
-            if w.medium == "berea"
-            else f"results/media/{w.medium}/geometry.npz"
-        ),
+use rule sph_medium as sph_medium_resolution with:
+    # the same medium at a finer SPH lattice, at the first body force
     output:
         record="results/media/{medium}/sph_n{resolution}_b{force}.json",
         history="results/media/{medium}/sph_n{resolution}_b{force}_history.csv",
@@ -165,26 +155,11 @@ rule sph_medium_resolution:
         "results/logs/media/{medium}_sph_n{resolution}_b{force}.log",
     benchmark:
         "results/benchmarks/media/{medium}_sph_n{resolution}_b{force}.tsv"
-    wildcard_constraints:
-        medium="|".join(MEDIA),
-        force=r"[0-9.]+",
-        resolution=r"[0-9]+",
-    conda:
-        "../envs/study.yaml"
-    threads: 2
     resources:
         mem_mb=3000,
         runtime=60,
     params:
         resolution=lambda w: int(w.resolution),
-        fluid=config["fluid"],
-        sph=sph_scheme(STUDY_SCHEME),
-        scheme_name=STUDY_SCHEME,
-        run_control=run_control_with(MED["run_control"]),
-        averaging=averaging(MED),
-        code=SPH_CODE,
-    script:
-        "../scripts/sph_medium.py"
 
 
 rule darcy_fit:
@@ -205,8 +180,6 @@ rule darcy_fit:
         table="results/media/{medium}_darcy.csv",
     log:
         "results/logs/media/{medium}_darcy.log",
-    wildcard_constraints:
-        medium="|".join(MEDIA),
     conda:
         "../envs/study.yaml"
     params:

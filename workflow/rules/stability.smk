@@ -42,7 +42,7 @@ rule stability_channel_sweep:
         sph=sph_scheme(STUDY_SCHEME, "channel"),
         width=VAL["width"],
         body_force=VAL["poiseuille"]["body_force"],
-        code=sph_code("stability.py"),
+        code=sph_code("stability.py", "sweeps.py"),
     script:
         "../scripts/stability_channel.py"
 
@@ -108,15 +108,11 @@ rule stability_cell_sweep:
         stability={k: v for k, v in STAB["cylinder"].items() if k != "sweeps"},
         values=lambda w: STAB["cylinder"]["sweeps"][w.parameter],
         seed=STAB["seed"],
-        geometry={
-            "size": config["cells"]["size"],
-            "cylinder": config["cells"]["cylinder"],
-            "porosity_tolerance": config["cells"]["porosity_tolerance"],
-        },
+        geometry=job_params.cell_geometry(config, "cylinder"),
         body_force=config["cells"]["body_force"],
         fluid=config["fluid"],
         sph=sph_scheme(STUDY_SCHEME),
-        code=sph_code("stability.py"),
+        code=sph_code("stability.py", "sweeps.py"),
     script:
         "../scripts/stability_cell.py"
 

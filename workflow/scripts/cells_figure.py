@@ -8,7 +8,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from porescale import io, jobs  # noqa: E402
-from porescale.figures import particle_field  # noqa: E402
+from porescale.plots import particle_fields, save_figure  # noqa: E402
 
 smk = snakemake  # noqa: F821
 jobs.setup_logging(smk.log[0])
@@ -34,9 +34,7 @@ for row, (name, rec, fem_path, sph_path) in enumerate(zip(cells, records,
         ax.set_ylabel("u_x [mm/s]")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
-fig.tight_layout()
-fig.savefig(smk.output.profiles, dpi=130)
-fig.savefig(smk.output.profiles_svg)
+save_figure(fig, smk.output.profiles, smk.output.profiles_svg)
 
 fig, (ax, ax2) = plt.subplots(1, 2, figsize=(10, 4.2))
 for k, (name, rec) in enumerate(zip(cells, records)):
@@ -65,13 +63,8 @@ for a, title in ((ax, "Permeability, SPH against FEM"),
     a.set_title(title, fontsize=10)
     a.grid(which="both", alpha=0.3)
     a.legend(fontsize=7)
-fig.tight_layout()
-fig.savefig(smk.output.convergence, dpi=130)
-fig.savefig(smk.output.convergence_svg)
+save_figure(fig, smk.output.convergence, smk.output.convergence_svg)
 
-fig, axes = plt.subplots(1, len(cells), figsize=(5.2 * len(cells), 4.6), squeeze=False)
-for ax, name, path in zip(axes[0], cells, smk.input.particles):
-    particle_field(fig, ax, path, f"{name} cell, SPH {n} x {n} at the end of the run")
-fig.tight_layout()
-fig.savefig(smk.output.particles, dpi=130)
-fig.savefig(smk.output.particles_svg)
+fig = particle_fields(smk.input.particles,
+                      [f"{name} cell, SPH {n} x {n} at the end of the run" for name in cells])
+save_figure(fig, smk.output.particles, smk.output.particles_svg)

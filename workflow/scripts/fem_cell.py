@@ -12,9 +12,9 @@ from porescale.config import regular_cell
 smk = snakemake  # noqa: F821
 log = jobs.setup_logging(smk.log[0])
 p = smk.params
-cell = regular_cell({"cells": p.geometry}, smk.wildcards.cell)
+cell = regular_cell(p.geometry, smk.wildcards.cell)
 log.info("%s: porosity %.6f (nominal %s)", cell.name, cell.porosity,
-         p.geometry[smk.wildcards.cell]["porosity"])
+         p.geometry["cells"][cell.name]["porosity"])
 summary, _, profile = convergence_ladder(cell, p.fem, p.fluid, p.body_force, p.profile_points,
                                          log=log)
 chosen = summary["chosen_level"]

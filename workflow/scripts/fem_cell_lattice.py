@@ -10,7 +10,7 @@ from porescale.media import lattice_raster
 smk = snakemake  # noqa: F821
 log = jobs.setup_logging(smk.log[0])
 p, m = smk.params, smk.params.mesh
-cell = regular_cell({"cells": p.geometry}, smk.wildcards.cell)
+cell = regular_cell(p.geometry, smk.wildcards.cell)
 n = int(smk.wildcards.resolution)
 dx = cell.lx / n
 # pixel (j, i) of an ImageCell is centred at (i dx, j dx), the lattice point at

@@ -8,7 +8,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from porescale import io, jobs  # noqa: E402
-from porescale.figures import particle_field  # noqa: E402
+from porescale.plots import particle_fields, save_figure  # noqa: E402
 
 smk = snakemake  # noqa: F821
 jobs.setup_logging(smk.log[0])
@@ -39,13 +39,8 @@ for ax, name, rec in zip(axes[0], names, records):
     ax.set_ylim(0, None)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7)
-fig.tight_layout()
-fig.savefig(smk.output.darcy, dpi=130)
-fig.savefig(smk.output.darcy_svg)
+save_figure(fig, smk.output.darcy, smk.output.darcy_svg)
 
-fig, axes = plt.subplots(1, len(names), figsize=(5.2 * len(names), 4.6), squeeze=False)
-for ax, name, path in zip(axes[0], names, smk.input.particles):
-    particle_field(fig, ax, path, f"{name}: SPH at the lowest body force, end of run")
-fig.tight_layout()
-fig.savefig(smk.output.particles, dpi=130)
-fig.savefig(smk.output.particles_svg)
+fig = particle_fields(smk.input.particles,
+                      [f"{name}: SPH at the lowest body force, end of run" for name in names])
+save_figure(fig, smk.output.particles, smk.output.particles_svg)

@@ -9,6 +9,7 @@ import pandas as pd
 from porescale import io, jobs, media
 from porescale.config import regular_cell
 from porescale.averaging import porous_flow
+from porescale.media_jobs import exit_on_medium_error
 from sphcore.porous import porous_cell
 from sphcore.simulation import Control, NotSteady, Scheme, SimulationDiverged, jit_warmup
 
@@ -16,16 +17,13 @@ smk = snakemake  # noqa: F821
 log = jobs.setup_logging(smk.log[0])
 threads = jobs.set_threads(smk.threads)
 p = smk.params
-cell = regular_cell({"cells": p.geometry}, smk.wildcards.cell)
+cell = regular_cell(p.geometry, smk.wildcards.cell)
 resolution = int(smk.wildcards.resolution)
 
-try:
+with exit_on_medium_error(log):
     # the gaps as the lattice sees them: refuse a resolution too coarse for them
     throat = media.check_medium(media.lattice_raster(cell, resolution), cell.name, resolution,
                                 p.min_throat_spacings, key="cells.sph.min_throat_spacings")
-except media.MediumError as err:
-    log.error("%s", err)
-    sys.exit(1)
 log.info("%s: narrowest gap %.1f lattice spacings at %d across", cell.name, throat,
          resolution)
 scheme = Scheme.from_config(p.fluid, p.sph)

@@ -1,0 +1,80 @@
+"""Whole figures and figure files of the workflow's plotting jobs (panels: porescale.figures;
+the caller selects matplotlib's backend before importing this)."""
+
+import matplotlib.pyplot as plt
+
+from .figures import particle_field
+
+
+def save_figure(fig, png, svg, dpi=130):
+    """Write ``fig`` as a PNG at ``dpi`` and as an SVG, laid out tight, and close it."""
+    fig.tight_layout()
+    fig.savefig(png, dpi=dpi)
+    fig.savefig(svg)
+    plt.close(fig)
+
+
+def particle_fields(paths, titles):
+    """One panel per SPH particle file (porescale.figures.particle_field), side by side."""
+    fig, axes = plt.subplots(1, len(paths), figsize=(5.2 * len(paths), 4.6), squeeze=False)
+    for ax, path, title in zip(axes[0], paths, titles):
+        particle_field(fig, ax, path, title)
+    return fig
+
+
+def berea_figure(stats, cell, berea, cell_size, resolution):
+    """The Berea model step by step (paper figures 4 and 5): the micro-CT section with the
+    window, the window, its smoothed grain fraction, the binarised SPH raster (axes in mm);
+    ``stats`` are porescale.media.berea_model's."""
+    vox = berea["voxel_size"] * 1e3
+    fig, axes = plt.subplots(1, 4, figsize=(16, 4.4))
+    c0, r0 = berea["window_origin"]
+    n = stats["window_pixels"]
+    sec = stats["section"]
+    axes[0].imshow(sec, origin="lower", cmap="gray_r",
+                   extent=[0, sec.shape[1] * vox, 0, sec.shape[0] * vox])
+    axes[0].add_patch(plt.Rectangle((c0 * vox, r0 * vox), n * vox, n * vox, fill=False,
+                                    edgecolor="C3", lw=1.5, label=f"{n * vox:.3g} mm window"))
+    axes[0].set_title(f"micro-CT section (porosity {stats['section_porosity']:.3f})",
+                      fontsize=9)
+    axes[0].legend(fontsize=7, loc="upper right")
+    ext = [0, n * vox, 0, n * vox]
+    axes[1].imshow(stats["window"], origin="lower", cmap="gray_r", extent=ext)
+    axes[1].set_title(f"window (porosity {stats['window_porosity']:.3f})", fontsize=9)
+    im = axes[2].imshow(stats["smoothed"], origin="lower", cmap="gray_r", extent=ext, vmin=0,
+                        vmax=1)
+    axes[2].set_title(f"smoothed, Gaussian sigma {1e6 * berea['smoothing_sigma']:.0f} um",
+                      fontsize=9)
+    fig.colorbar(im, ax=axes[2], shrink=0.8, label="grain fraction [-]")
+    px = cell_size / resolution * 1e3
+    axes[3].imshow(cell.solid, origin="lower", cmap="gray_r",
+                   extent=[-0.5 * px, (resolution - 0.5) * px, -0.5 * px,
+                           (resolution - 0.5) * px])
+    axes[3].set_title(f"binarised {resolution} x {resolution} (porosity {cell.porosity:.3f}, "
+                      f"throat {stats['throat_spacings']:.1f} dx)", fontsize=9)
+    for ax in axes:
+        ax.set_xlabel("x [mm]")
+        ax.set_ylabel("y [mm]")
+    fig.suptitle("Berea model: black = grain", fontsize=10)
+    return fig
+
+
+def random_medium_figure(cell, info, cell_size, resolution):
+    """The random medium's discs over the SPH lattice's solid points (paper figure 6), axes
+    in mm; ``info`` is porescale.media.random_cylinders'."""
+    fig, ax = plt.subplots(figsize=(5.2, 4.8))
+    side = cell_size * 1e3
+    ax.imshow(info["raster"], origin="lower", cmap="Greys", alpha=0.35,
+              extent=[0, side, 0, side])
+    for s in cell.all_images(margin=0.0):
+        ax.add_patch(plt.Circle((s.cx * 1e3, s.cy * 1e3), s.radius * 1e3, fill=False,
+                                color="C0"))
+    ax.set_xlim(0, side)
+    ax.set_ylim(0, side)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [mm]")
+    ax.set_ylabel("y [mm]")
+    ax.set_title(f"random medium: {info['discs']} discs, d = {1e3 * info['diameter']:.3f} mm, "
+                 f"porosity {cell.porosity:.3f}\n(grey: the {resolution} x {resolution} SPH "
+                 f"lattice's solid points)", fontsize=9)
+    return fig
