@@ -240,7 +240,8 @@ def evaluate_rates(particles, n, fluid, eos, domain, lists, terms):
     if particles.position.shape[0] > n:
         fluid_surface_distances(particles.position, lists.side_count, terms.surface_no_slip)
         solid_boundary_values(particles, n, fluid, eos, domain, lists, terms.surface_no_slip)
-    fluid_rates(particles, fluid, domain, lists, terms)
+    fluid_rates(particles, fluid, domain, lists, terms.continuity, terms.artificial_stress,
+                terms.xsph, terms.wall_repulsion, terms.transport_velocity, terms.mirror_walls)
 
 
 @njit(cache=True)

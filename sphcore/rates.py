@@ -167,12 +167,39 @@ def _side_pair_sums(particles, me, sums, fluid, domain, lists, continuity, stres
     return ax, ay, rate, sx, sy
 
 
+@njit(cache=True, inline="always")
+def _reduced_sums(scratch, i, fluid):
+    """Particle i's sums over the threads' slices, plus the body force; zeroes the slices."""
+    ax = fluid.body_force_x
+    ay = fluid.body_force_y
+    rate = sx = sy = 0.0
+    for thread in range(scratch.shape[0]):
+        ax += scratch[thread, i, 0]
+        ay += scratch[thread, i, 1]
+        rate += scratch[thread, i, 2]
+        sx += scratch[thread, i, 3]
+        sy += scratch[thread, i, 4]
+        for c in range(SCATTER_COLUMNS):
+            scratch[thread, i, c] = 0.0
+    return ax, ay, rate, sx, sy
+
+
 @njit(cache=True, parallel=True, fastmath=PAIR_LOOP_FASTMATH)
-def _fluid_pair_pass(particles, fluid, domain, lists, continuity, stress, xsph_eps, repulsion,
-                     transport_coef, mirror_walls):
-    """Every fluid particle's pair sums into the scatter buffer (its own and its partners')."""
+def fluid_rates(particles, fluid, domain, lists, continuity, stress, xsph_eps, repulsion,
+                transport_coef, mirror_walls):
+    """Fill acceleration [m/s^2], density_rate [kg/(m^3 s)] (continuity density only) and
+    drift [m/s] (XSPH and transport velocity) of the fluid particles, from the predicted
+    state. The optional terms (fields of :class:`sphcore.state.Terms`) are None when off:
+    continuity, artificial stress, XSPH eps, wall repulsion, transport coefficient
+    (p_b dt / 2 [Pa s]) and mirror walls.
+
+    First pass: every fluid particle's pair sums, its own and its partners' shares, into
+    the per-thread scatter buffer; second pass: the threads' sums reduced into the rates,
+    with the body force and the repulsion of the walls."""
     scratch = lists.scatter
-    for i in prange(lists.side_count.shape[0]):
+    acc, drho, drift = particles.acceleration, particles.density_rate, particles.drift
+    n_fluid = lists.side_count.shape[0]
+    for i in prange(n_fluid):
         thread = get_thread_id()
         me = particle(particles, i)
         sums = _fluid_pair_sums(particles, me, thread, scratch, fluid, domain, lists,
@@ -185,26 +212,8 @@ def _fluid_pair_pass(particles, fluid, domain, lists, continuity, stress, xsph_e
         scratch[thread, i, 2] += rate
         scratch[thread, i, 3] += sx
         scratch[thread, i, 4] += sy
-
-
-@njit(cache=True, parallel=True, fastmath=PAIR_LOOP_FASTMATH)
-def _reduce_rates(particles, fluid, domain, lists, continuity, repulsion):
-    """Sum the threads' slices into the rates (plus body force and wall repulsion), and
-    zero the slices for the next pass."""
-    scratch = lists.scatter
-    acc, drho, drift = particles.acceleration, particles.density_rate, particles.drift
-    for i in prange(lists.side_count.shape[0]):
-        ax = fluid.body_force_x
-        ay = fluid.body_force_y
-        rate = sx = sy = 0.0
-        for thread in range(scratch.shape[0]):
-            ax += scratch[thread, i, 0]
-            ay += scratch[thread, i, 1]
-            rate += scratch[thread, i, 2]
-            sx += scratch[thread, i, 3]
-            sy += scratch[thread, i, 4]
-            for c in range(SCATTER_COLUMNS):
-                scratch[thread, i, c] = 0.0
+    for i in prange(n_fluid):
+        ax, ay, rate, sx, sy = _reduced_sums(scratch, i, fluid)
         if repulsion is not None:
             yi = particles.position[i, 1]
             if domain.wall_bottom:
@@ -221,77 +230,63 @@ def _reduce_rates(particles, fluid, domain, lists, continuity, repulsion):
         drift[i, 1] = sy
 
 
-@njit(cache=True)
-def fluid_rates(particles, fluid, domain, lists, terms):
-    """Fill acceleration [m/s^2], density_rate [kg/(m^3 s)] (continuity density only) and
-    drift [m/s] (XSPH and transport velocity) of the fluid particles of ``particles``, from
-    the predicted state, for the optional :class:`sphcore.state.Terms` ``terms``."""
-    _fluid_pair_pass(particles, fluid, domain, lists, terms.continuity, terms.artificial_stress,
-                     terms.xsph, terms.wall_repulsion, terms.transport_velocity,
-                     terms.mirror_walls)
-    _reduce_rates(particles, fluid, domain, lists, terms.continuity, terms.wall_repulsion)
+@njit(cache=True, inline="always")
+def _kernel_sum(particles, i, thread, inv_h, norm, domain, lists, mirror_walls, scratch,
+                pair_weights):
+    """sum_j W_ij [1/m^2] of fluid particle i over all its neighbours; its fluid partners'
+    W go to this thread's slice of ``scratch``, after the gather loop, from its row of
+    ``pair_weights``. inv_h = 1/h [1/m], norm the kernel's normalisation [1/m^2]."""
+    pos, nbr = particles.position, lists.pairs
+    xi = pos[i, 0]
+    yi = pos[i, 1]
+    total = 0.0
+    count = lists.pair_count[i]
+    for k in range(count):
+        j = nbr[i, k]
+        dx = min_image(xi - pos[j, 0], domain.lx, domain.periodic_x)
+        dy = min_image(yi - pos[j, 1], domain.ly, domain.periodic_y)
+        w, _ = w_dw_quintic(math.sqrt(dx * dx + dy * dy), inv_h, norm)  # 0 beyond 3h
+        total += w
+        pair_weights[thread, k] = w
+    for k in range(count):
+        scratch[thread, nbr[i, k], 0] += pair_weights[thread, k]
+    for k in range(lists.side_count[i]):
+        j = lists.side[i, k]
+        yj = pos[j, 1]
+        if mirror_walls is not None:
+            yj = image_y(yj, lists.side_image[i, k], domain.ly)
+        dx = min_image(xi - pos[j, 0], domain.lx, domain.periodic_x)
+        dy = min_image(yi - yj, domain.ly, domain.periodic_y)
+        w, _ = w_dw_quintic(math.sqrt(dx * dx + dy * dy), inv_h, norm)
+        total += w
+    return total
 
 
 @njit(cache=True, parallel=True, fastmath=True)
-def _summation_pass(particles, fluid, domain, lists, mirror_walls):
-    """Each fluid particle's W sums into column 0 of the scatter buffer: its own over all its
-    neighbours, and its fluid partners' shares, scattered after its gather loop."""
-    pos = particles.position
-    nbr, scratch, pair_weights = lists.pairs, lists.scatter, lists.pair_weights
-    h = fluid.smoothing_length
-    inv_h = 1.0 / h
-    norm = norm_2d(h)
-    for i in prange(lists.side_count.shape[0]):
-        thread = get_thread_id()
-        xi = pos[i, 0]
-        yi = pos[i, 1]
-        total = 0.0
-        count = lists.pair_count[i]
-        for k in range(count):
-            j = nbr[i, k]
-            dx = min_image(xi - pos[j, 0], domain.lx, domain.periodic_x)
-            dy = min_image(yi - pos[j, 1], domain.ly, domain.periodic_y)
-            w, _ = w_dw_quintic(math.sqrt(dx * dx + dy * dy), inv_h, norm)  # 0 beyond 3h
-            total += w
-            pair_weights[thread, k] = w
-        for k in range(count):
-            scratch[thread, nbr[i, k], 0] += pair_weights[thread, k]
-        for k in range(lists.side_count[i]):
-            j = lists.side[i, k]
-            yj = pos[j, 1]
-            if mirror_walls is not None:
-                yj = image_y(yj, lists.side_image[i, k], domain.ly)
-            dx = min_image(xi - pos[j, 0], domain.lx, domain.periodic_x)
-            dy = min_image(yi - yj, domain.ly, domain.periodic_y)
-            w, _ = w_dw_quintic(math.sqrt(dx * dx + dy * dy), inv_h, norm)
-            total += w
-        scratch[thread, i, 0] += total
-
-
-@njit(cache=True, parallel=True, fastmath=True)
-def _summation_reduce(particles, fluid, eos, lists):
-    """rho_i = m (W(0) + the threads' sums), and its pressure terms; zero the sums."""
-    scratch, rho, prs = lists.scatter, particles.density_predicted, particles.pressure_terms
-    self_w = norm_2d(fluid.smoothing_length) * (3.0**5 - 6.0 * 2.0**5 + 15.0)     # W(0)
-    for i in prange(lists.side_count.shape[0]):
-        total = self_w
-        for thread in range(scratch.shape[0]):
-            total += scratch[thread, i, 0]
-            scratch[thread, i, 0] = 0.0
-        rho[i] = fluid.mass * total
-        store_pressure_terms(prs, i, rho[i], eos)
-
-
-@njit(cache=True)
 def summation_density(particles, fluid, eos, domain, lists, mirror_walls):
     """density_predicted_i = sum_j m W_ij [kg/m^3] over all neighbours (fluid, solid and
     wall images) and the particle itself, for the fluid particles, and their pressure terms.
 
     Depends on positions only, so it cannot drift; the solid particles and the mirror
     images complete the kernel support at solid surfaces and walls. mirror_walls is None in
-    a scene without walls. The partners' shares are scattered after i's gather loop, from a
-    per-thread row of ``lists.pair_weights``: with the scatter inside the gather loop the
-    pass cost about what the gathers alone and the scatter alone cost, one after the other
-    (docs/decisions.md)."""
-    _summation_pass(particles, fluid, domain, lists, mirror_walls)
-    _summation_reduce(particles, fluid, eos, lists)
+    a scene without walls. The partners' shares are scattered after i's gather loop: with
+    the scatter inside the gather loop the pass cost about what the gathers alone and the
+    scatter alone cost, one after the other (docs/decisions.md)."""
+    scratch, pair_weights = lists.scatter, lists.pair_weights
+    rho, prs = particles.density_predicted, particles.pressure_terms
+    # hoisted: computed inside the loop, fast-math could round them differently
+    inv_h = 1.0 / fluid.smoothing_length
+    norm = norm_2d(fluid.smoothing_length)
+    n_fluid = lists.side_count.shape[0]
+    for i in prange(n_fluid):
+        thread = get_thread_id()
+        scratch[thread, i, 0] += _kernel_sum(particles, i, thread, inv_h, norm, domain, lists,
+                                             mirror_walls, scratch, pair_weights)
+    self_w = norm * (3.0**5 - 6.0 * 2.0**5 + 15.0)     # W(0)
+    for i in prange(n_fluid):
+        total = self_w
+        for thread in range(scratch.shape[0]):
+            total += scratch[thread, i, 0]
+            scratch[thread, i, 0] = 0.0
+        rho[i] = fluid.mass * total
+        store_pressure_terms(prs, i, rho[i], eos)

@@ -52,7 +52,10 @@ def test_continuity_sees_solid_particles_at_rest(config):
     solver.compute_rates()
     p = solver.particles
     p.velocity_predicted[n:] = np.random.default_rng(1).normal(size=(solver.n_total - n, 2))
-    fluid_rates(p, solver.fluid, solver.domain, solver.lists, solver.terms)
+    t = solver.terms
+    fluid_rates(p, solver.fluid, solver.domain, solver.lists, t.continuity,
+                t.artificial_stress, t.xsph, t.wall_repulsion, t.transport_velocity,
+                t.mirror_walls)
     assert np.abs(p.density_rate[:n]).max() == 0.0
 
 

@@ -1,4 +1,8 @@
-"""End to end: the whole workflow on the small test configuration, in a scratch directory."""
+"""End to end: the whole workflow on the small test configuration, in a scratch directory.
+
+About four minutes on two cores (77 jobs, the SPH kernels compiled from a cold cache), so
+it is marked slow and runs with ``pytest -m slow``; the default run covers its parts with
+the dry-run DAG tests and the params and report tests of test_workflow.py."""
 
 import base64
 import html
@@ -10,6 +14,9 @@ import pytest
 
 from conftest import ROOT
 from porescale import io
+
+
+pytestmark = pytest.mark.slow
 
 
 @pytest.fixture(scope="module")
