@@ -21,9 +21,11 @@ def _rates(solver):
     return rates(solver)[:2]
 
 
-def test_jit_warmup_runs():
+def test_jit_warmup_runs(config):
+    # the schema's default scheme in the channel (the paper's terms), the study's in the
+    # cell: variants that other tests compile too
     assert jit_warmup() > 0.0
-    assert jit_warmup(scenes=("cell",)) > 0.0
+    assert jit_warmup(_scheme(config), scenes=("cell",)) > 0.0
     with pytest.raises(ValueError, match="scene kind 'box' is not allowed"):
         jit_warmup(scenes=("box",))
 
@@ -74,7 +76,9 @@ def test_momentum_conserved_in_periodic_box(config):
     rng = np.random.default_rng(3)
     scene.velocities[:] = rng.normal(0, 1e-3, scene.velocities.shape)
     scene.velocity_scale = 3e-3
-    solver = Solver(scene, _scheme(config, xsph=True, artificial_stress=True),
+    # every pair term on (the variant of the direct-sum test below)
+    solver = Solver(scene, _scheme(config, xsph=True, artificial_stress=True,
+                                   density="continuity"),
                     Control(stop="steps", steps=200, sample_interval=1e-3))
     p_start = scene.velocities.sum(axis=0)
     result = solver.run()
