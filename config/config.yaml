@@ -104,7 +104,7 @@ schemes:
     # -0.20 / -1.08% (128); random medium +7.3 / +5.7% (64), +1.6 / -0.2% (128); Berea
     # +6.4 / +4.6% (64), +1.6 / +0.2% (128). With it the ladders converge to ~1-2% below FEM
     artificial_stress: {enabled: false}
-    # the no-slip extrapolated to the true surface (mode distance: the cylinder cell's k
+    # the no-slip extrapolated to the true surface (linearly: the cylinder cell's k
     # against FEM went -1.73% -> +0.44% at 32 across, -0.91% -> -0.26% at 64), and fitted
     # by a parabola in the wall distance (quadratic): the linear extrapolation under-drags a
     # parabolic throat profile at second order (fluid band between solid slabs, 64 across:

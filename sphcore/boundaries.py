@@ -91,8 +91,8 @@ def fluid_surface_distances(position, side_count, surface):
     a periodic cell the side lists hold solid particles only). :func:`solid_boundary_values`
     reads it at the fluid neighbours of solid particles only, so the rest of the fluid (94%
     of it in the cylinder cell at 128 across) is skipped. Nothing when ``surface`` (a
-    SurfaceNoSlip) is None. (The prange loop is a function of its own: inside an
-    ``is not None`` branch, Numba 0.68 compiled it to a loop that wrote nothing.)"""
+    SurfaceNoSlip) is None: the parallel loop is a function of its own, compiled only for a
+    surface."""
     if surface is not None:
         _fluid_distances(position, side_count, surface)
 

@@ -1,7 +1,7 @@
 """Time stepping: velocity Verlet with a predicted velocity, guard checks, Verlet-list upkeep.
 
 Scheme (one force evaluation per step, second order):
-    x^{n+1}  = x^n + dt (v^n + dt/2 a^n + xsph^n)
+    x^{n+1}  = x^n + dt (v^n + dt/2 a^n + drift^n)     (drift: XSPH, transport velocity)
     v*       = v^n + dt a^n,      rho* = rho^n + dt drho^n          (predictor)
     a^{n+1}, drho^{n+1} = rates(x^{n+1}, v*, rho*)
     v^{n+1}  = v^n + dt/2 (a^n + a^{n+1}),  rho^{n+1} = rho^n + dt/2 (drho^n + drho^{n+1})
@@ -10,7 +10,7 @@ would evaluate them at a lagged state and drop to first order; the predicted sta
 from the corrected one by O(dt^2), which keeps the trapezoidal update second order while
 costing a single pair pass per step (Groot & Warren 1997's modified Verlet with lambda = 1).
 A steady state is a fixed point (a = 0, drho = 0), so it does not depend on dt, except
-through the transport velocity, whose drift coefficient is (dt / 2) p_b (physics.py): in
+through the transport velocity, whose drift coefficient is (dt / 2) p_b (terms.py): in
 the cylinder cell at 32 across k moves by 0.5-0.8% per doubling of dt (stability study).
 
 ``advance`` runs a chunk of steps entirely in Numba and returns a :class:`Chunk` with a
@@ -231,15 +231,22 @@ def rebuild_neighbours(particles, n_fluid, domain, lists):
 
 
 @njit(cache=True)
+def _solid_values(particles, n, fluid, eos, domain, lists, solid_particles, surface):
+    """Boundary values of the solid particles; compiled out of a scene without any."""
+    if solid_particles is not None:
+        fluid_surface_distances(particles.position, lists.side_count, surface)
+        solid_boundary_values(particles, n, fluid, eos, domain, lists, surface)
+
+
+@njit(cache=True)
 def evaluate_rates(particles, n, fluid, eos, domain, lists, terms):
     """The rates of the n fluid particles at the predicted state, after the summation
     density (if the scheme uses it) and the solid particles' boundary values."""
     if terms.continuity is None:
         # density from the new positions replaces the predicted one (and its pressure)
         summation_density(particles, fluid, eos, domain, lists, terms.mirror_walls)
-    if particles.position.shape[0] > n:
-        fluid_surface_distances(particles.position, lists.side_count, terms.surface_no_slip)
-        solid_boundary_values(particles, n, fluid, eos, domain, lists, terms.surface_no_slip)
+    _solid_values(particles, n, fluid, eos, domain, lists, terms.solid_particles,
+                  terms.surface_no_slip)
     fluid_rates(particles, fluid, domain, lists, terms.continuity, terms.artificial_stress,
                 terms.xsph, terms.wall_repulsion, terms.transport_velocity, terms.mirror_walls)
 

@@ -83,7 +83,7 @@ def bin_particles(position, domain, lists):
 
 @njit(cache=True, inline="always")
 def _cell_range(c, nc, periodic):
-    """Cells to visit around cell index c in one direction: (first, count, wrap)."""
+    """Cells to visit around cell index c in one direction: (first, count)."""
     if periodic:
         if nc >= 3:
             return c - 1, 3

@@ -36,6 +36,21 @@ def defaults(section):
     return _defaults(schema()[name]["properties"])
 
 
+def choices():
+    """{field name: allowed values} of the parameters that are a choice (schema enums)."""
+    out = {}
+
+    def walk(properties, prefix):
+        for key, node in properties.items():
+            if "properties" in node:
+                walk(node["properties"], f"{prefix}{key}_")
+            elif "enum" in node:
+                out[prefix[:-1] if key == "enabled" else prefix + key] = node["enum"]
+
+    walk(schema()["sph_overrides"]["properties"], "")
+    return out
+
+
 def flat_fields(values, prefix=""):
     """{field name: value} of a nested config section (see the module docstring)."""
     out = {}

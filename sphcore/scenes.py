@@ -39,7 +39,7 @@ class Scene:
     raster_spacing: float = 1.0
     # signed distance [m] to the true solid surface (negative inside), sampled at the points
     # ((i + 1/2) s, (j + 1/2) s) of spacing surface_spacing [m], rows j: what the
-    # distance-aware no-slip interpolates (sph.no_slip.mode = distance)
+    # no-slip fitted to the true surface interpolates (sph.no_slip.mode = quadratic)
     surface_distance: np.ndarray = field(default_factory=lambda: np.zeros((1, 1)))
     surface_spacing: float = 1.0
 

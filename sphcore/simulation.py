@@ -118,6 +118,12 @@ class Scheme:
     guard_max_density_deviation: float
     guard_max_mach: float
 
+    def __post_init__(self):
+        for name, allowed in parameters.choices().items():
+            if getattr(self, name) not in allowed:
+                raise ValueError(f"Scheme.{name} = {getattr(self, name)!r} is not allowed; "
+                                 f"allowed: {', '.join(map(repr, allowed))}")
+
     @property
     def rest_density(self):
         """rho0 [kg/m^3]."""
@@ -267,6 +273,7 @@ def scheme_terms(scene, scheme, dt, sound_speed, p0):
         wall_repulsion=repulsion if scheme.wall_repulsion else None,
         transport_velocity=transport if scheme.transport_velocity else None,
         mirror_walls=walls if (scene.wall_bottom or scene.wall_top) else None,
+        solid_particles=True if scene.n_solid > 0 else None,
         surface_no_slip=surface_no_slip(scene, scheme))
 
 
@@ -289,6 +296,11 @@ def neighbour_lists(scene, list_radius):
     """Empty :class:`NeighbourLists` for a scene: fluid pairs once (about half the
     neighbours) in ``pairs``; solid particles list all their fluid neighbours there, and a
     fluid particle's side list (solid neighbours, mirror images) can hold as many."""
+    if scene.n_solid > 0 and (scene.wall_bottom or scene.wall_top):
+        raise ValueError(f"{scene.name}: solid particles in a scene with walls are not "
+                         f"allowed; allowed: solid particles in a fully periodic cell, or "
+                         f"walls without solid particles (the lists hold no mirror images "
+                         f"of solid particles)")
     if min(scene.lx, scene.ly) < 2.0 * list_radius:
         raise ValueError(
             f"domain {scene.lx:g} x {scene.ly:g} m is smaller than twice the neighbour "
@@ -499,7 +511,7 @@ def jit_warmup(*schemes, scenes=("channel", "cell")):
     walls, no skeleton; "cell": periodic with solid particles); return seconds taken.
 
     The pair loops are compiled once per combination of switched-on terms and scene kind
-    (see ``physics.fluid_rates``), so a job passes the scheme and scene kind it runs: then
+    (see ``rates.fluid_rates``), so a job passes the scheme and scene kind it runs: then
     the run's wall time holds no compilation.
     """
     makers = {"channel": lambda: poiseuille_channel(12, 1.0e-3, 0.02, 1.0e-6),

@@ -23,7 +23,7 @@ from typing import NamedTuple
 import numpy as np
 from numba import config
 
-# per particle: P, P/rho^2, R, 1/rho, 1/rho^2 (see rates.pressure_terms)
+# per particle: P, P/rho^2, R, 1/rho, 1/rho^2 (see terms.pressure_terms)
 PRESSURE_COLUMNS = 5
 # per particle, the sums a pair loop scatters to the other particle of each fluid pair:
 # acceleration x, y, density rate, drift x, y (see rates.fluid_rates)
@@ -44,7 +44,7 @@ class Particles(NamedTuple):
     density_predicted: np.ndarray    # (N,) [kg/m^3]
     acceleration_old: np.ndarray     # (N, 2) [m/s^2] of the previous step (trapezoid)
     density_rate_old: np.ndarray     # (N,) [kg/(m^3 s)]
-    pressure_terms: np.ndarray       # (N, PRESSURE_COLUMNS), see rates.pressure_terms
+    pressure_terms: np.ndarray       # (N, PRESSURE_COLUMNS), see terms.pressure_terms
     position_at_build: np.ndarray    # (N, 2) [m] positions at the last list build
 
 
@@ -71,7 +71,7 @@ class Fluid(NamedTuple):
 
 
 class EquationOfState(NamedTuple):
-    """Tait equation of state and the per-particle pressure terms (rates.pressure_terms)."""
+    """Tait equation of state and the per-particle pressure terms (terms.pressure_terms)."""
 
     rest_density: float              # rho0 [kg/m^3]
     reference_pressure: float        # P0 [Pa]
@@ -124,6 +124,7 @@ class Terms(NamedTuple):
     wall_repulsion: object           # WallRepulsion or None
     transport_velocity: object       # p_b dt / 2 [Pa s] of the transport velocity, or None
     mirror_walls: object             # MirrorWalls, or None in a scene without walls
+    solid_particles: object          # True in a scene with solid particles, else None
     surface_no_slip: object          # SurfaceNoSlip, or None (Adami's no-slip, or no solid)
 
 
@@ -142,7 +143,7 @@ class NeighbourLists(NamedTuple):
     side: np.ndarray                 # (n_fluid, width) int32: solid and mirror neighbours
     side_image: np.ndarray           # (n_fluid, width) int8 image codes (neighbours.IMAGE_*)
     side_count: np.ndarray           # (n_fluid,) int32
-    scatter: np.ndarray              # (threads, n_fluid, SCATTER_COLUMNS), see scatter_buffer
+    scatter: np.ndarray              # (threads, n_fluid, SCATTER_COLUMNS), see allocate_lists
     pair_weights: np.ndarray         # (threads, width), see summation_density
 
 

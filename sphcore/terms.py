@@ -1,7 +1,8 @@
 """The physics terms of the scheme, one small function each, inlined into the pair loops.
 
-The pair loops of ``rates`` evaluate each pair once and call these in turn; adding a term
-means writing one function here and one line in the loop. Every function takes the pair's
+The pair loops of ``rates`` evaluate each pair once and call these in turn. Adding a term
+means writing its function here, a line in the pair loop, and, if it can be switched off, a
+field of ``state.Terms`` (set in ``simulation.scheme_terms``) handed to the pair passes. Every function takes the pair's
 kernel values from :func:`sphcore.kernel.pair_kernel` (W [1/m^2], grad_i W [1/m^3]) and the
 particles' per-particle terms from :func:`pressure_terms`.
 
@@ -104,7 +105,7 @@ def continuity_rate(mass, uij, vij, gx, gy):
 
 @njit(cache=True, inline="always")
 def xsph_weight(eps, mass, w, rho_i, rho_j):
-    """XSPH (Monaghan 1989): weight [1/m^0] of -v_ij in particle i's drift,
+    """XSPH (Monaghan 1989): dimensionless weight of -v_ij in particle i's drift,
     eps m W_ij / rho_bar_ij with rho_bar_ij = (rho_i + rho_j) / 2."""
     return eps * mass * w / (0.5 * (rho_i + rho_j))
 

@@ -4,8 +4,9 @@ Sound speed: c_s^2 = max(V^2, nu V / L, b L) / delta, so that density varies by 
 (the allowed relative density variation) under the flow's velocity V [m/s], viscous stresses
 and body force b [N/kg] over the length scale L [m].
 
-Time step: dt = min(C_cfl h / (c_s + V), C_visc h^2 / nu, C_force sqrt(h / |b|)), with Morris's
-safety factors C_cfl = 0.25, C_visc = 0.125, C_force = 0.25 as defaults (config ``time_step``).
+Time step: dt = min(C_cfl h / (c_s + V), C_visc h^2 / nu, C_force sqrt(h / |b|)), with safety
+factors from the config (``sph.time_step``: cfl, viscous, force; Morris's are 0.25, 0.125,
+0.25).
 """
 
 import math
@@ -19,7 +20,7 @@ def morris_sound_speed(velocity_scale, length_scale, viscosity, body_force, dens
 
 
 def time_step_limits(smoothing_length, sound_speed, velocity_scale, viscosity, body_force,
-                     cfl=0.25, viscous=0.125, force=0.25):
+                     cfl, viscous, force):
     """Each stable time-step bound [s] by name; the step to use is their minimum."""
     limits = {
         "cfl": cfl * smoothing_length / (sound_speed + velocity_scale),

@@ -494,3 +494,23 @@ def test_shepard_line_interpolation_is_exact_for_uniform_flow():
     inside = geom.solid_mask(pts[:, 0], pts[:, 1])
     assert inside.any() and np.all(u[inside] == 0.0)
     assert np.allclose(u[~inside], 3e-3, rtol=1e-12)
+
+
+def test_a_scheme_value_outside_its_choices_is_refused(config):
+    # the config's schema refuses these before any job; a scheme built in code is checked too
+    with pytest.raises(ValueError, match="no_slip_mode = 'distance' is not allowed; allowed: "
+                                         "'adami', 'quadratic'"):
+        _scheme(config, no_slip_mode="distance")
+    with pytest.raises(ValueError, match="density = 'sum' is not allowed"):
+        _scheme(config, density="sum")
+    with pytest.raises(ValueError, match="fields \\['cfl'\\] are not allowed"):
+        _scheme(config, cfl=0.3)
+
+
+def test_solid_particles_beside_walls_are_refused(config):
+    # the lists hold no mirror images of solid particles: such a scene would be wrong
+    scene = scenes.poiseuille_channel(16, 1e-3, 0.02, 1e-6)
+    scene.solid_positions = scene.positions[:4].copy()
+    with pytest.raises(ValueError, match="solid particles in a scene with walls are not "
+                                         "allowed"):
+        Solver(scene, _scheme(config), Control(stop="steps", steps=1, sample_interval=1e-3))
