@@ -7,6 +7,7 @@ Modules:
   rates       the pair passes that assemble the terms (rates, summation density)
   boundaries  mirror walls, wall repulsion, no-slip boundary values of solid particles
   neighbours  cell-linked list and Verlet lists with periodic and mirror images
+  jitcache    Numba's on-disk cache, locked for processes that compile side by side
   state       the named containers of particles, lists, domain and parameters
   integrator  time stepping and the divergence guard, in Numba
   timestep    sound speed and time-step criteria
@@ -23,6 +24,8 @@ import os
 from pathlib import Path
 
 import numba
+
+from sphcore.jitcache import serialise_cache_access
 
 __version__ = "0.1.0"
 
@@ -43,3 +46,4 @@ def source_fingerprint():
 
 _base = numba.config.CACHE_DIR or os.path.join(os.path.dirname(__file__), "__pycache__")
 numba.config.CACHE_DIR = os.path.join(_base, f"numba-{source_fingerprint()}")
+serialise_cache_access()

@@ -7,6 +7,10 @@ velocity for the steady-state test, stores the requested snapshots and logs prog
 
 import dataclasses
 import logging
+import pickle
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
 import math
 import time
 from dataclasses import dataclass, field
@@ -531,3 +535,33 @@ def jit_warmup(*schemes, scenes=("channel", "cell")):
     finally:
         log.setLevel(quiet)
     return time.perf_counter() - start
+
+
+def _warm_from_stdin():
+    """Entry of one :func:`jit_warmup_side_by_side` process: a pickled (Scheme, scene kind)
+    on stdin, the seconds taken on stdout."""
+    scheme, kind = pickle.load(sys.stdin.buffer)
+    print(jit_warmup(scheme, scenes=(kind,)))
+
+
+def _warm_in_process(scheme, kind):
+    command = [sys.executable, "-c", "from sphcore.simulation import _warm_from_stdin; "
+               "_warm_from_stdin()"]
+    done = subprocess.run(command, input=pickle.dumps((scheme, kind)), capture_output=True,
+                          check=False)
+    if done.returncode != 0:
+        raise RuntimeError(f"JIT compile of a {kind} variant failed (exit {done.returncode}):"
+                           f"\n{done.stderr.decode(errors='replace')[-3000:]}")
+    return float(done.stdout.split()[-1])
+
+
+def jit_warmup_side_by_side(variants, processes):
+    """Compile ``variants`` (name -> (Scheme, scene kind)) in up to ``processes`` Python
+    processes at once, into the shared on-disk cache (safe: see :mod:`sphcore.jitcache`),
+    the first given first; return (wall seconds, {name: seconds in its process})."""
+    start = time.perf_counter()
+    with ThreadPoolExecutor(max_workers=max(1, processes)) as pool:
+        futures = {name: pool.submit(_warm_in_process, scheme, kind)
+                   for name, (scheme, kind) in variants.items()}
+        seconds = {name: future.result() for name, future in futures.items()}
+    return time.perf_counter() - start, seconds

@@ -1,5 +1,6 @@
 import logging
 import math
+import os
 from pathlib import Path
 
 import pytest
@@ -13,6 +14,17 @@ ROOT = Path(__file__).resolve().parents[1]
 @pytest.fixture(scope="session")
 def config():
     return study_config.load(ROOT / "config" / "config.yaml")
+
+
+def pytest_configure(config):
+    """Under pytest-xdist, share the cores between the workers instead of each running a
+    thread per core."""
+    workers = int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "1"))
+    if workers > 1:
+        import numba
+
+        numba.set_num_threads(max(1, min(numba.config.NUMBA_NUM_THREADS,
+                                         (os.cpu_count() or 1) // workers)))
 
 
 @pytest.fixture(autouse=True)

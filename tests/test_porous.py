@@ -21,8 +21,9 @@ def test_study_scheme_uses_the_transport_velocity(config):
 def test_transport_velocity_is_zero_on_a_lattice_and_restores_a_displaced_particle(config):
     scene = scenes.periodic_box(16, 1e-3)
     dx = scene.spacing
-    scheme = _scheme(config, equation_of_state_sound_speed=0.05, xsph=False,
-                     artificial_stress=False)
+    # the study scheme as it is (the variant of the disordered-box test below): XSPH adds
+    # no drift to particles at rest
+    scheme = _scheme(config, equation_of_state_sound_speed=0.05)
     solver = Solver(scene, scheme, Control(stop="steps", steps=1, sample_interval=1e-3))
     _, _, drift = _rates(solver)
     uniform = np.abs(drift).max()
@@ -32,7 +33,7 @@ def test_transport_velocity_is_zero_on_a_lattice_and_restores_a_displaced_partic
     # back towards its lattice site, and much larger than the lattice round-off
     assert drift[0, 0] < 0.0 and abs(drift[0, 0]) > 1e6 * uniform
     assert abs(drift[0, 1]) < 1e-9 * abs(drift[0, 0])
-    # off: no drift at all (XSPH is off too)
+    # off: no drift at all (XSPH's is zero at rest)
     scheme.transport_velocity = False
     solver = Solver(scene, scheme, Control(stop="steps", steps=1, sample_interval=1e-3))
     _, _, drift = _rates(solver)

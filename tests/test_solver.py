@@ -24,7 +24,7 @@ def _rates(solver):
 def test_jit_warmup_runs(config):
     # the schema's default scheme in the channel (the paper's terms), the study's in the
     # cell: variants that other tests compile too
-    assert jit_warmup() > 0.0
+    assert jit_warmup(scenes=("channel",)) > 0.0
     assert jit_warmup(_scheme(config), scenes=("cell",)) > 0.0
     with pytest.raises(ValueError, match="scene kind 'box' is not allowed"):
         jit_warmup(scenes=("box",))

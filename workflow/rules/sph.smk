@@ -14,19 +14,20 @@ rule sph_jit:
         "results/benchmarks/sph/jit.tsv"
     conda:
         "../envs/study.yaml"
-    threads: 1
+    # the variants compile side by side, one process each (sphcore.jitcache locks the cache)
+    threads: 2
     resources:
-        mem_mb=1000,
+        mem_mb=1500,
         runtime=10,
     params:
-        # the variants the study's jobs run: every scheme in the channels (validation), the
-        # study scheme in the cells and media (the stability sweeps' switched terms compile
-        # in their own jobs)
-        schemes=[
+        # the variants the study's jobs run, the longest compile first: the study scheme in
+        # the cells and media, every scheme in the channels (validation); the stability
+        # sweeps' switched terms compile in their own jobs
+        schemes=[(f"{STUDY_SCHEME}_cell", sph_scheme(STUDY_SCHEME), "cell")]
+        + [
             (f"{name}_channel", sph_scheme(name, "channel"), "channel")
             for name in SCHEMES
-        ]
-        + [(f"{STUDY_SCHEME}_cell", sph_scheme(STUDY_SCHEME), "cell")],
+        ],
         fluid=config["fluid"],
         code=SPH_CORE,
     script:

@@ -1,0 +1,62 @@
+"""Numba's on-disk cache made safe for processes that compile at the same time.
+
+Numba saves a new cache entry by reading the function's index file, picking the first free
+data-file number and writing index and data (numba/numba#4807, #10128: open). Two processes
+that compile two signatures of one function at once can pick the same number, and the index
+can then name the other process's machine code for a signature: a later job loads it and
+crashes or computes garbage. The study runs such processes side by side (the JIT job's
+variants, two stability jobs at a time, the test workers), so every save and load holds an
+exclusive lock on a file beside the index, which makes read-modify-write of the index atomic.
+"""
+
+import contextlib
+import functools
+import os
+
+from numba.core import caching
+
+try:
+    import fcntl
+except ImportError:  # no flock (Windows): processes must not compile side by side there
+    fcntl = None
+
+
+@contextlib.contextmanager
+def index_lock(index_path):
+    """Hold an exclusive advisory lock on ``<index_path>.lock`` (created if missing)."""
+    if fcntl is None:
+        yield
+        return
+    os.makedirs(os.path.dirname(os.fspath(index_path)) or ".", exist_ok=True)
+    with open(f"{index_path}.lock", "a") as handle:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(handle, fcntl.LOCK_UN)
+
+
+def _locked(method):
+    @functools.wraps(method)
+    def under_lock(self, *args):
+        with index_lock(self._index_path):
+            return method(self, *args)
+
+    under_lock.holds_index_lock = True
+    return under_lock
+
+
+def serialise_cache_access():
+    """Wrap Numba's cache-file ``save`` and ``load`` in :func:`index_lock` (idempotent)."""
+    cache_file = caching.IndexDataCacheFile
+    for name in ("save", "load"):
+        method = getattr(cache_file, name)
+        if not getattr(method, "holds_index_lock", False):
+            setattr(cache_file, name, _locked(method))
+
+
+def cache_access_serialised():
+    """True when every save and load of Numba's cache holds the index lock."""
+    cache_file = caching.IndexDataCacheFile
+    return all(getattr(getattr(cache_file, name), "holds_index_lock", False)
+               for name in ("save", "load"))
