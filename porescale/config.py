@@ -2,10 +2,16 @@
 
 Every problem is reported with the key path, the offending value and what is allowed, before
 any job runs. The schema is ``config.schema.yaml`` beside this module.
+
+Snakemake passes a nested ``--config`` value as text (``--config cells='{body_force: 0.4}'``
+gives ``{"body_force": "0.4"}``): :func:`validate` first converts such text to the type the
+schema gives the key (:func:`coerce`), then validates.
 """
 
 import copy
 import importlib.util
+import math
+import re
 from pathlib import Path
 
 import jsonschema
@@ -79,9 +85,132 @@ def _leaf_errors(errors):
     return out
 
 
+def _resolve(schema, node):
+    """``node`` with its $ref followed (its own keys win) and its allOf parts merged, the
+    properties key by key (``sph`` is the overrides' properties plus what it requires)."""
+    node = dict(node)
+    while "$ref" in node:
+        target = schema
+        for part in node.pop("$ref").removeprefix("#/").split("/"):
+            target = target[part]
+        node = {**target, **node}
+    for part in node.pop("allOf", []):
+        part = _resolve(schema, part)
+        props = dict(node.get("properties", {}))
+        for key, child in part.get("properties", {}).items():
+            props[key] = {"allOf": [props[key], child]} if key in props else child
+        node = {**part, **node, **({"properties": props} if props else {})}
+    return node
+
+
+def _json_types(schema, node):
+    """The JSON types a schema node allows: its ``type``, the types of its enum and const
+    values, and those of its oneOf / anyOf alternatives."""
+    node = _resolve(schema, node)
+    types = node.get("type", [])
+    types = {types} if isinstance(types, str) else set(types)
+    values = list(node.get("enum", [])) + ([node["const"]] if "const" in node else [])
+    types |= {_json_type(v) for v in values}
+    for key in ("oneOf", "anyOf"):
+        for alternative in node.get(key, []):
+            types |= _json_types(schema, alternative)
+    return types
+
+
+def _json_type(value):
+    if value is None:
+        return "null"
+    if isinstance(value, bool):
+        return "boolean"
+    if isinstance(value, int):
+        return "integer"
+    if isinstance(value, float):
+        return "number"
+    if isinstance(value, str):
+        return "string"
+    return "array" if isinstance(value, list) else "object"
+
+
+def _readings(text):
+    """What a text can stand for, in order: an integer, a (finite) number, a boolean (true /
+    false, YAML 1.2: not yes / no), null (null, ~)."""
+    t = text.strip()
+    if re.fullmatch(r"[+-]?\d+", t):
+        yield int(t)
+    try:
+        number = float(t)
+    except ValueError:
+        pass
+    else:
+        if math.isfinite(number):
+            yield number
+    if t.lower() in ("true", "false"):
+        yield t.lower() == "true"
+    if t.lower() in ("null", "~"):
+        yield None
+
+
+def _convert(schema, node, text):
+    """``text`` as the schema node wants it: kept if the node takes it as text, else its
+    first reading that the node accepts, else its first reading of an allowed type (the
+    validation then names the range it misses), else kept (the validation refuses it)."""
+    validator = jsonschema.Draft202012Validator({**node, "$defs": schema["$defs"]})
+    if validator.is_valid(text):
+        return text
+    allowed = _json_types(schema, node)
+    readings = [int(v) if isinstance(v, float) and v.is_integer() and "integer" in allowed
+                and "number" not in allowed else v for v in _readings(text)]
+    for value in readings:
+        if validator.is_valid(value):
+            return value
+    for value in readings:
+        kind = _json_type(value)
+        if kind in allowed or (kind == "integer" and "number" in allowed):
+            return value
+    return text
+
+
+def _child(schema, node, key):
+    """The schema node of ``key`` inside an object node (None: the key is not allowed)."""
+    node = _resolve(schema, node)
+    props = node.get("properties", {})
+    if key in props:
+        return props[key]
+    extra = node.get("additionalProperties")
+    return extra if isinstance(extra, dict) else None
+
+
+def coerce(config, schema=None):
+    """Convert, in place, every text value of ``config`` whose key the schema gives another
+    type (number, integer, boolean, null, or an enum of numbers) to that type, as a YAML
+    file would have given it; return ``config``. Snakemake's ``--config`` passes nested
+    values as text. A text that cannot be read as the key's type is left for the validation
+    to refuse (with the key path, the value and the allowed type)."""
+    schema = load_schema() if schema is None else schema
+
+    def walk(value, node):
+        if node is None:
+            return value
+        resolved = _resolve(schema, node)
+        if isinstance(value, dict):
+            for key in value:
+                value[key] = walk(value[key], _child(schema, resolved, key))
+        elif isinstance(value, list) and isinstance(resolved.get("items"), dict):
+            value[:] = [walk(v, resolved["items"]) for v in value]
+        elif isinstance(value, str):
+            return _convert(schema, resolved, value)
+        return value
+
+    walk(config, schema)
+    return config
+
+
 def validate(config):
-    """Raise :class:`ConfigError` naming every invalid key, value and allowed range."""
-    validator = jsonschema.Draft202012Validator(load_schema())
+    """Convert text values to their keys' types (:func:`coerce`, in place), then raise
+    :class:`ConfigError` naming every invalid key, value and allowed range."""
+    schema = load_schema()
+    coerce(config, schema)
+    validator = jsonschema.Draft202012Validator(schema)
     errors = sorted(_leaf_errors(validator.iter_errors(config)),
                     key=lambda e: [str(p) for p in e.absolute_path])
     problems = [_describe(e) for e in errors]

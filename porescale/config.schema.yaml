@@ -8,7 +8,7 @@ description: configuration of the SPH-vs-FEM pore-scale study (SI units)
 type: object
 additionalProperties: false
 required: [fluid, sph, run_control, schemes, study_scheme, validation, benchmark, cells, fem,
-           stability, media]
+           stability, media, targets]
 
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
@@ -526,3 +526,24 @@ properties:
                         description: "element size at pixel corners of the image medium (at most 1/10 pixel)"}
           refinement: {type: number, exclusiveMinimum: 1, default: 1.5, unit: "1",
                        description: "element-size ratio of the second level of the disc medium (its k is reported)"}
+  targets:
+    description: "what the study counts as met: the report's first screen marks each claim of the paper and each SPH-FEM difference against these"
+    type: object
+    additionalProperties: false
+    required: [paper_channel_error, channel_error, cell_difference, media_difference, darcy_r2,
+               paper_k_factor, study_wall_time]
+    properties:
+      paper_channel_error: {$ref: "#/$defs/fraction", default: 1.0e-2, unit: "1",
+                            description: "the paper's claim for its channel profiles: largest max-norm error of the paper's scheme at every output time and steady"}
+      channel_error: {$ref: "#/$defs/fraction", default: 3.0e-3, unit: "1",
+                      description: "largest L2 error (summary norm) of the study scheme's channel profiles at every output time and steady"}
+      cell_difference: {$ref: "#/$defs/fraction", default: 3.0e-2, unit: "1",
+                        description: "largest |k_SPH / k_FEM - 1| and profile L2 difference of each regular cell at cells.sph.resolution"}
+      media_difference: {$ref: "#/$defs/fraction", default: 5.0e-2, unit: "1",
+                         description: "largest |k_SPH / k_FEM - 1| of each porous medium at media.resolution"}
+      darcy_r2: {$ref: "#/$defs/fraction", default: 0.999, unit: "1",
+                 description: "least R^2 of the mean velocity against the body force (tested with at least 3 body forces)"}
+      paper_k_factor: {type: number, minimum: 1, default: 10.0, unit: "1",
+                       description: "largest ratio between a medium's k and the paper's, either way (an order of magnitude: the geometries differ)"}
+      study_wall_time: {$ref: "#/$defs/positive", default: 600.0, unit: "s",
+                        description: "wall time of the whole study, first job start to last job end"}

@@ -316,3 +316,84 @@ def test_schema_walk_reports_a_missing_default_by_key_path():
         "default"] = 5.0e-6
     diff = _differences(expected, _defaults(schema))
     assert diff == ["media.berea.voxel_size: config.yaml 5.345e-06, schema default 5e-06"]
+
+
+# --- command-line overrides: Snakemake passes a nested --config value as text ------------
+
+def _snakemake_config_value(text):
+    """What ``snakemake --config key=TEXT`` puts in the config (its parser, snakemake.cli)."""
+    from snakemake.cli import parse_config
+
+    return parse_config([f"key={text}"])["key"]
+
+
+def test_nested_command_line_values_are_converted_to_the_schema_types(config):
+    cfg = copy.deepcopy(config)
+    cfg["cells"] = study_config.deep_merge(cfg["cells"],
+                                           _snakemake_config_value("{body_force: 0.4}"))
+    assert cfg["cells"]["body_force"] == "0.4"            # Snakemake's value: text
+    study_config.validate(cfg)
+    assert cfg["cells"]["body_force"] == 0.4 and type(cfg["cells"]["body_force"]) is float
+    overrides = _snakemake_config_value(
+        "{resolution: 20, convergence_resolutions: [16, 32], output_times: [0.01, 1e-1]}")
+    cfg["validation"] = study_config.deep_merge(cfg["validation"], overrides)
+    cfg["sph"]["xsph"]["enabled"] = "False"               # boolean
+    cfg["fem"]["order"] = "1"                             # enum of integers
+    cfg["stability"]["sweeps"]["xsph"] = ["0", "1"]       # list of enum values
+    cfg["sph"]["equation_of_state"]["sound_speed"] = "0.5"   # number or 'auto'
+    cfg["schemes"]["paper"]["viscosity_softening"] = "1.0e-4"  # a named scheme's override
+    cfg["fem"]["levels"] = "4.0"                          # an integral number, as an integer
+    study_config.validate(cfg)
+    assert cfg["validation"]["resolution"] == 20
+    assert type(cfg["validation"]["resolution"]) is int
+    assert cfg["validation"]["convergence_resolutions"] == [16, 32]
+    assert cfg["validation"]["output_times"] == [0.01, 0.1]
+    assert cfg["sph"]["xsph"]["enabled"] is False
+    assert cfg["fem"]["order"] == 1 and cfg["stability"]["sweeps"]["xsph"] == [0, 1]
+    assert cfg["sph"]["equation_of_state"]["sound_speed"] == 0.5
+    assert cfg["schemes"]["paper"]["viscosity_softening"] == 1.0e-4
+    assert cfg["fem"]["levels"] == 4 and type(cfg["fem"]["levels"]) is int
+    # text the schema takes as text stays text
+    cfg["sph"]["equation_of_state"]["sound_speed"] = "auto"
+    cfg["study_scheme"] = "paper"
+    cfg["media"]["random"]["diameter"] = "from_berea"
+    study_config.validate(cfg)
+    assert cfg["sph"]["equation_of_state"]["sound_speed"] == "auto"
+    assert cfg["media"]["random"]["diameter"] == "from_berea"
+
+
+def test_a_value_that_cannot_be_converted_is_refused_with_key_value_and_type(config):
+    msg = _bad(config, lambda c: c["cells"].__setitem__("body_force", "fast"))
+    assert "cells.body_force = 'fast'" in msg and "type number" in msg
+    msg = _bad(config, lambda c: c["validation"].__setitem__("resolution", "20.5"))
+    assert "validation.resolution = '20.5'" in msg and "type integer" in msg
+    msg = _bad(config, lambda c: c["sph"]["equation_of_state"].__setitem__("sound_speed",
+                                                                           "loud"))
+    assert "sph.equation_of_state.sound_speed = 'loud'" in msg
+    assert "'auto' or type number" in msg
+    msg = _bad(config, lambda c: c["media"].__setitem__("body_forces", ["0.2", "strong"]))
+    assert "media.body_forces.1 = 'strong'" in msg and "type number" in msg
+    # YAML 1.1's yes / no are not booleans here (as in a YAML 1.2 file)
+    msg = _bad(config, lambda c: c["sph"]["xsph"].__setitem__("enabled", "yes"))
+    assert "sph.xsph.enabled = 'yes'" in msg and "type boolean" in msg
+    # converted, then out of range: the range is named with the converted value
+    msg = _bad(config, lambda c: c["cells"].__setitem__("body_force", "-0.4"))
+    assert "cells.body_force = -0.4" in msg and "> 0" in msg
+
+
+def test_snakemake_accepts_a_nested_override_on_the_command_line(tmp_path):
+    import subprocess
+    import sys
+
+    def dry_run(value):
+        return subprocess.run(
+            [sys.executable, "-m", "snakemake", "-n", "--cores", "1", "--snakefile",
+             str(ROOT / "Snakefile"), "--directory", str(tmp_path), "--config", value,
+             "--", "results/cells/square.json"],
+            capture_output=True, text=True, timeout=300)
+
+    out = dry_run("cells={body_force: 0.4, sph: {resolution: 32}}")
+    assert out.returncode == 0, out.stderr[-3000:]
+    out = dry_run("cells={body_force: fast}")
+    assert out.returncode != 0
+    assert "cells.body_force = 'fast'" in out.stderr + out.stdout

@@ -157,5 +157,6 @@ rule cells_figure:
     params:
         cells=CELLS,
         resolution=CELL_SPH["resolution"],
+        target=config["targets"]["cell_difference"],
     script:
         "../scripts/cells_figure.py"

@@ -7,6 +7,44 @@ VALIDATION_ENTRIES = {
     "couette_paper": ("couette", "paper"),
 }
 
+# The study's jobs, timed in results/summary.json (study) from their logs and benchmark
+# files (porescale.summary.job_records): every rule with a log, its stage the rules file
+# that defines it (workflow/rules/<stage>.smk; sph.smk's one job is the JIT compile). The
+# summary and the report run after the stages; the peer comparison (target benchmark_peers)
+# is not part of the default run.
+STAGE_NAMES = {"sph": "jit"}
+NOT_TIMED = {
+    "summary",
+    "report",
+    "peer_env_pysph",
+    "benchmark_peers_pysph",
+    "peers_figure",
+}
+# every figure of the report; the summary waits for them too, so that every job it times
+# has finished
+FIGURES = [
+    *rules.validation.input,
+    *rules.fem_figures.output,
+    *rules.cells_figure.output,
+    *rules.media_figure.output,
+    rules.medium_berea.output.figure,
+    rules.medium_random.output.figure,
+    *rules.runtime_vs_error.output,
+    *rules.stability_figure.output,
+    *rules.stability_cell_figure.output,
+    *rules.stability_long_run.output,
+]
+STUDY_JOBS = [
+    {
+        "rule": r.name,
+        "stage": STAGE_NAMES.get(Path(r.snakefile).stem, Path(r.snakefile).stem),
+        "log": r.log[0].regex().pattern,
+        "benchmark": str(r.benchmark) if r.benchmark else None,
+    }
+    for r in workflow.rules
+    if r.log and r.name not in NOT_TIMED
+]
+
 
 rule summary:
     input:
@@ -26,6 +64,7 @@ rule summary:
         stability_cylinder="results/stability/cylinder.json",
         stability_region="results/stability/region.json",
         sph_jit=SPH_JIT,
+        figures=FIGURES,
     output:
         "results/summary.json",
     log:
@@ -35,6 +74,12 @@ rule summary:
     params:
         entries=list(VALIDATION_ENTRIES),
         media=MEDIA,
+        jobs=STUDY_JOBS,
+        # the code that builds the summary, so that editing it rebuilds the summary
+        code=source_fingerprint(
+            Path(workflow.basedir) / "porescale",
+            only=("summary.py", "io.py", "jobs.py"),
+        ),
     script:
         "../scripts/summary.py"
 
@@ -43,18 +88,7 @@ rule report:
     input:
         script=workflow.source_path("../scripts/report.py"),
         summary="results/summary.json",
-        figures=[
-            *rules.validation.input,
-            *rules.fem_figures.output,
-            *rules.cells_figure.output,
-            *rules.media_figure.output,
-            rules.medium_berea.output.figure,
-            rules.medium_random.output.figure,
-            *rules.runtime_vs_error.output,
-            *rules.stability_figure.output,
-            *rules.stability_cell_figure.output,
-            *rules.stability_long_run.output,
-        ],
+        figures=FIGURES,
     output:
         "results/report/index.html",
     log:
@@ -64,5 +98,9 @@ rule report:
     params:
         # the effective configuration (defaults merged with any --configfile), shown in full
         config=config,
+        # the code that writes the page, so that editing it rebuilds the report
+        code=source_fingerprint(
+            Path(workflow.basedir) / "porescale", only=("report.py", "config.py")
+        ),
     script:
         "../scripts/report.py"

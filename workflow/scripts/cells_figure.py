@@ -54,8 +54,9 @@ for k, (name, rec) in enumerate(zip(cells, records)):
                label=f"{name}, x = L/2")
     ax2.loglog(res["resolution"], 100 * res["profile_l2_outlet"], "s--", color=f"C{k}",
                label=f"{name}, x = L")
-ax.axhline(3.0, color="0.4", ls="--", lw=1, label="3% target")
-ax2.axhline(3.0, color="0.4", ls="--", lw=1, label="3% target")
+target = 100 * smk.params.target       # the project's target, a fraction in the config
+for a in (ax, ax2):
+    a.axhline(target, color="0.4", ls="--", lw=1, label=f"{target:g}% target")
 for a, title in ((ax, "Permeability, SPH against FEM"),
                  (ax2, "Velocity profiles, SPH against FEM (L2)")):
     a.set_xlabel("SPH particles across the cell")
