@@ -1,9 +1,27 @@
-"""Whole figures and figure files of the workflow's plotting jobs (panels: porescale.figures;
-the caller selects matplotlib's backend before importing this)."""
+"""Figures and figure files of the workflow's plotting jobs (the caller selects matplotlib's
+backend before importing this; nothing here is used by the solvers)."""
 
 import matplotlib.pyplot as plt
+import numpy as np
 
-from .figures import particle_field
+
+def particle_field(fig, ax, path, title):
+    """Scatter of the SPH particles in ``path`` (.npz of positions, velocities,
+    solid_positions, spacing [m]) coloured by speed [mm/s], solids grey, axes in mm."""
+    data = np.load(path)
+    speed = np.hypot(*data["velocities"].T)
+    # marker area in points^2 scaled so that a 64 x 64 lattice just fills the panel
+    size = 4.0 * (float(data["spacing"]) / (1e-3 / 64.0)) ** 2
+    sc = ax.scatter(1e3 * data["positions"][:, 0], 1e3 * data["positions"][:, 1],
+                    c=1e3 * speed, s=size, cmap="viridis", linewidths=0)
+    ax.scatter(1e3 * data["solid_positions"][:, 0], 1e3 * data["solid_positions"][:, 1],
+               s=size, color="0.6", linewidths=0, label="solid particles")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [mm]")
+    ax.set_ylabel("y [mm]")
+    ax.set_title(title, fontsize=9)
+    fig.colorbar(sc, ax=ax, label="|u| [mm/s]", shrink=0.85)
+    ax.legend(fontsize=7, loc="upper right")
 
 
 def save_figure(fig, png, svg, dpi=130):
@@ -15,7 +33,7 @@ def save_figure(fig, png, svg, dpi=130):
 
 
 def particle_fields(paths, titles):
-    """One panel per SPH particle file (porescale.figures.particle_field), side by side."""
+    """One panel per SPH particle file (:func:`particle_field`), side by side."""
     fig, axes = plt.subplots(1, len(paths), figsize=(5.2 * len(paths), 4.6), squeeze=False)
     for ax, path, title in zip(axes[0], paths, titles):
         particle_field(fig, ax, path, title)
