@@ -23,6 +23,7 @@ from docutils.core import publish_parts
 from jinja2 import Environment, StrictUndefined
 
 from conftest import ROOT
+from summary_contract import assert_summary_contract
 from porescale import config as study_config
 from porescale import report, summary
 
@@ -331,3 +332,10 @@ def test_snakemake_report_builds_without_warnings(test_study):
     for word in ("(ERROR/", "(WARNING/", "(SEVERE/", "WARNING", "Missing metadata"):
         assert word not in log, [line for line in log.splitlines() if word in line]
     assert (work / "snakemake_report.html").stat().st_size > 0
+
+
+def test_stored_test_yaml_summary_follows_the_contract(stored):
+    """The fast stand-in of the end-to-end contract test: the same checks on the summary a
+    config/test.yaml run wrote (tests/data), so a change of the contract's checks or of the
+    stored file is caught without the four-minute run."""
+    assert_summary_contract(stored)

@@ -14,6 +14,7 @@ import pytest
 
 from conftest import ROOT
 from porescale import io
+from summary_contract import assert_summary_contract
 
 
 pytestmark = pytest.mark.slow
@@ -31,54 +32,7 @@ def study(tmp_path_factory):
 
 
 def test_summary_follows_the_contract(study):
-    s = io.read_json(study / "results" / "summary.json")
-    for key in ("software", "machine", "validation", "benchmark", "cells", "media"):
-        assert key in s
-    for name in ("poiseuille", "couette", "poiseuille_paper", "couette_paper"):
-        entry = s["validation"][name]
-        assert entry["times"] == [0.01, 0.1, "steady"]
-        for key in ("resolution", "l2_rel_error", "max_rel_error", "steps", "dt", "sound_speed",
-                    "steady_time", "wall_s", "compile_s", "scheme"):
-            assert key in entry, (name, key)
-    for cell in ("square", "cylinder"):
-        fem = s["cells"][cell]["fem"]
-        for key in ("dofs", "h_min", "u_superficial", "u_intrinsic", "k_darcy",
-                    "k_extrapolated", "k_navier_stokes", "wall_s"):
-            assert key in fem, (cell, key)
-        c = s["cells"][cell]
-        for key in ("resolution", "u_superficial", "u_intrinsic", "k_darcy", "steps",
-                    "wall_s"):
-            assert key in c["sph"], (cell, key)
-        assert c["k_rel_diff"] == pytest.approx(c["sph"]["k_darcy"] / fem["k_darcy"] - 1)
-        assert set(c["profile_l2_rel_error"]) == {"mid", "outlet"}
-    for name, k_paper in (("berea", 2.74e-11), ("random", 4.64e-10)):
-        m = s["media"][name]
-        assert m["percolates"] and m["k_paper"] == k_paper
-        assert len(m["sph"]["u_superficial"]) == len(m["body_forces"]) >= 2
-        for key in ("slope", "intercept", "r2", "k_darcy", "k_eq11", "wall_s"):
-            assert key in m["sph"], (name, key)
-        assert m["k_rel_diff"] == pytest.approx(m["sph"]["k_darcy"] / m["fem"]["k_darcy"] - 1)
-    assert s["media"]["random"]["cylinder_diameter"] > 0
-    for name in ("berea", "random"):
-        check = s["media"][name]["resolution_check"]
-        assert [c["resolution"] for c in check] == [64]
-        assert check[0]["k_rel_diff"] == pytest.approx(
-            check[0]["k_darcy"] / s["media"][name]["fem"]["k_darcy"] - 1)
-    # the stable region and where every default scene sits in it
-    region = s["stability_region"]
-    assert set(region["region"]) == {"courant", "fourier", "force_number", "compressibility"}
-    labels = [d["scene"] for d in region["defaults"]]
-    assert any(lbl.startswith("cylinder cell") for lbl in labels)
-    assert any(lbl.startswith("media") for lbl in labels)
-    for d in region["defaults"]:
-        assert set(d["numbers"]) == set(region["region"])
-    # the one JIT compile, apart from the runs; the cells' averaging and its precision
-    assert s["sph_jit"]["compile_s"] > 0.0 and set(s["sph_jit"]["per_scheme_s"])
-    for cell in ("square", "cylinder"):
-        for run in s["cells"][cell]["resolutions"]:
-            assert 0.0 < run["average_time"] and run["standard_error"] >= 0.0
-    # the stability sweeps, one job each, collected in the configured order
-    assert [e["parameter"] for e in s["stability"]][:1] == ["time_step_factor"]
+    assert_summary_contract(io.read_json(study / "results" / "summary.json"))
 
 
 def test_report_is_self_contained_and_shows_the_summary_numbers(study):

@@ -1,0 +1,61 @@
+"""The contract of results/summary.json (../shared/SUMMARY.md) as the tests check it: on
+the stored summary of a config/test.yaml run in the fast suite (test_report.py), on a fresh
+run with -m slow (test_workflow_e2e.py)."""
+
+import pytest
+
+
+def assert_summary_contract(s):
+    """Every key of the contract that a config/test.yaml run writes, and the relations
+    between them (k_rel_diff from the two k, the study's stage times)."""
+    for key in ("software", "machine", "validation", "benchmark", "cells", "media"):
+        assert key in s
+    for name in ("poiseuille", "couette", "poiseuille_paper", "couette_paper"):
+        entry = s["validation"][name]
+        assert entry["times"] == [0.01, 0.1, "steady"]
+        for key in ("resolution", "l2_rel_error", "max_rel_error", "steps", "dt", "sound_speed",
+                    "steady_time", "wall_s", "compile_s", "scheme"):
+            assert key in entry, (name, key)
+    for cell in ("square", "cylinder"):
+        fem = s["cells"][cell]["fem"]
+        for key in ("dofs", "h_min", "u_superficial", "u_intrinsic", "k_darcy",
+                    "k_extrapolated", "k_navier_stokes", "wall_s"):
+            assert key in fem, (cell, key)
+        c = s["cells"][cell]
+        for key in ("resolution", "u_superficial", "u_intrinsic", "k_darcy", "steps",
+                    "wall_s"):
+            assert key in c["sph"], (cell, key)
+        assert c["k_rel_diff"] == pytest.approx(c["sph"]["k_darcy"] / fem["k_darcy"] - 1)
+        assert set(c["profile_l2_rel_error"]) == {"mid", "outlet"}
+    for name, k_paper in (("berea", 2.74e-11), ("random", 4.64e-10)):
+        m = s["media"][name]
+        assert m["percolates"] and m["k_paper"] == k_paper
+        assert len(m["sph"]["u_superficial"]) == len(m["body_forces"]) >= 2
+        for key in ("slope", "intercept", "r2", "k_darcy", "k_eq11", "wall_s"):
+            assert key in m["sph"], (name, key)
+        assert m["k_rel_diff"] == pytest.approx(m["sph"]["k_darcy"] / m["fem"]["k_darcy"] - 1)
+    assert s["media"]["random"]["cylinder_diameter"] > 0
+    for name in ("berea", "random"):
+        check = s["media"][name]["resolution_check"]
+        assert [c["resolution"] for c in check] == [64]
+        assert check[0]["k_rel_diff"] == pytest.approx(
+            check[0]["k_darcy"] / s["media"][name]["fem"]["k_darcy"] - 1)
+    # the stable region and where every default scene sits in it
+    region = s["stability_region"]
+    assert set(region["region"]) == {"courant", "fourier", "force_number", "compressibility"}
+    labels = [d["scene"] for d in region["defaults"]]
+    assert any(lbl.startswith("cylinder cell") for lbl in labels)
+    assert any(lbl.startswith("media") for lbl in labels)
+    for d in region["defaults"]:
+        assert set(d["numbers"]) == set(region["region"])
+    # the one JIT compile, apart from the runs; the cells' averaging and its precision
+    assert s["sph_jit"]["compile_s"] > 0.0 and set(s["sph_jit"]["per_scheme_s"])
+    for cell in ("square", "cylinder"):
+        for run in s["cells"][cell]["resolutions"]:
+            assert 0.0 < run["average_time"] and run["standard_error"] >= 0.0
+    # the stability sweeps, one job each, collected in the configured order
+    assert [e["parameter"] for e in s["stability"]][:1] == ["time_step_factor"]
+    study = s["study"]
+    assert {"commit", "wall_s", "stages"} <= set(study)
+    assert study["wall_s"] > 0.0 and study["stages"]
+    assert all(seconds >= 0.0 for seconds in study["stages"].values())
