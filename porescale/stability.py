@@ -87,10 +87,37 @@ def _scene(resolution, width, body_force, viscosity, disorder, seed):
     return scene
 
 
-def _guarded_run(scene, scheme, control, entry):
+STEADY_KEYS = ("steady_tolerance", "steady_consecutive", "steady_window")
+
+
+def verdict_known(control, average_fraction=0.0):
+    """``Solver.run``'s ``until`` for a stability run: True once the run's steady test
+    (``control``'s tolerance, window and samples in a row) has held and, with
+    ``average_fraction`` > 0, the last ``average_fraction`` of the run lies after the steady
+    point, so that the tail the error is taken from is steady flow. A run whose verdict is
+    known needs no more steps: a guard stops a diverging run by itself, and late growth is
+    what the long-run sweep, which never stops early, is for."""
+    steady_at = []
+
+    def known(history):
+        remaining, needed = history["remaining"], control.steady_consecutive
+        if not steady_at and len(remaining) > needed and \
+                max(remaining[-needed:]) <= control.steady_tolerance:
+            steady_at.append(history["time"][-1])
+        return bool(steady_at) and history["time"][-1] * (1.0 - average_fraction) >= steady_at[0]
+
+    return known
+
+
+def _stopped_early(result, end_time):
+    """True when a run ended before ``end_time`` [s] without a guard stop: at its verdict."""
+    return bool(result.time < end_time - 0.5 * result.dt)
+
+
+def _guarded_run(scene, scheme, control, entry, until=None):
     """Run; on a guard stop (or a refused set-up) record why in ``entry`` and return None."""
     try:
-        return Solver(scene, scheme, control).run()
+        return Solver(scene, scheme, control).run(until=until)
     except SimulationDiverged as err:
         dev = err.max_density_deviation
         entry.update(stable=False, reason=err.criterion, steps=int(err.step),
@@ -126,15 +153,18 @@ def apply_sweep_value(parameter, value, scheme, end_time, reynolds_force):
     return body_force, disorder, end_time
 
 
-def scene_control(parameter, value, scene, scheme, end_time, sample=0.01):
+def scene_control(parameter, value, scene, scheme, end_time, sample=0.01, steady=None):
     """The run's :class:`Control` and step cap (None unless the time step is swept), after
     the scene-dependent sweeps: ``mach`` sets c_s = V / value, ``time_step_factor`` a fixed
     dt = value x the automatic one (allowed beyond the stable region: the study goes there
-    on purpose), run for a whole number of steps, sampled at whole steps near ``sample``."""
+    on purpose), run for a whole number of steps, sampled at whole steps near ``sample``.
+    ``steady``: the scene's run_control (its steady_tolerance, _consecutive and _window
+    are taken; the defaults where None)."""
     if parameter == "mach":
         scheme.equation_of_state_sound_speed = scene.velocity_scale / value
+    settings = {k: v for k, v in (steady or {}).items() if k in STEADY_KEYS}
     control = Control(stop="time", end_time=end_time, sample_interval=sample,
-                      progress_interval=1e9)
+                      progress_interval=1e9, **settings)
     if parameter != "time_step_factor":
         return control, None
     dt_auto, _ = choose_time_step(scene, scheme, choose_sound_speed(scene, scheme), sample)
@@ -149,9 +179,11 @@ def scene_control(parameter, value, scene, scheme, end_time, sample=0.01):
 
 
 def run_case(parameter, value, resolution, width, fluid, sph, end_time, error_bound,
-             seed=0, body_force=0.02, case="poiseuille"):
+             seed=0, body_force=0.02, case="poiseuille", steady=None):
     """One stability run; returns the ``stability`` entry of SUMMARY.md (plus details);
-    ``case`` names it (e.g. a second resolution as its own case)."""
+    ``case`` names it (e.g. a second resolution as its own case). The run stops at
+    ``end_time`` or once steady (:func:`verdict_known`; ``steady``: the channel's
+    run_control), except in the long-run sweep."""
     nu = fluid["kinematic_viscosity"]
     scheme = Scheme.from_config(fluid, sph)
     forced, disorder, end_time = apply_sweep_value(
@@ -159,11 +191,13 @@ def run_case(parameter, value, resolution, width, fluid, sph, end_time, error_bo
     body_force = body_force if forced is None else forced
     scene = _scene(resolution, width, body_force, nu, disorder, seed)
     peak = analytic.poiseuille_peak(body_force, nu, width)
-    control, steps_cap = scene_control(parameter, value, scene, scheme, end_time)
+    control, steps_cap = scene_control(parameter, value, scene, scheme, end_time,
+                                       steady=steady)
     entry = {"case": case, "parameter": parameter, "value": float(value),
              "resolution": int(resolution), "body_force": body_force,
              "numbers": scene_numbers(scene, scheme, control.sample_interval)}
-    result = _guarded_run(scene, scheme, control, entry)
+    until = None if parameter == "long_run" else verdict_known(control)
+    result = _guarded_run(scene, scheme, control, entry, until)
     if result is None:
         return entry
     exact = analytic.poiseuille(result.positions[:, 1], result.time, body_force, nu, width)
@@ -177,7 +211,8 @@ def run_case(parameter, value, resolution, width, fluid, sph, end_time, error_bo
     entry.update(stable=bool(stable), reason=reason, steps=int(result.steps),
                  time=float(result.time), max_density_deviation=result.max_density_deviation,
                  error=error, dt=result.dt, sound_speed=result.sound_speed,
-                 wall_s=result.wall_s, steps_cap=steps_cap)
+                 wall_s=result.wall_s, steps_cap=steps_cap,
+                 stopped_at_verdict=_stopped_early(result, end_time))
     if parameter == "long_run":
         entry["history"] = _history(result)
         entry["mean_u_exact"] = float(analytic.poiseuille_peak(body_force, nu, width) * 2 / 3)
@@ -191,12 +226,15 @@ def _history(result):
 
 
 def run_cell_case(parameter, value, geometry, resolution, fluid, sph, body_force, end_time,
-                  k_reference, reynolds_reference, error_bound, seed=0, average_fraction=0.4):
+                  k_reference, reynolds_reference, error_bound, seed=0, average_fraction=0.4,
+                  steady=None):
     """One stability run on a porous cell (e.g. the cylinder cell); returns the
     ``stability`` entry of SUMMARY.md (case = geometry.name).
 
-    The run goes for ``end_time`` [s]; the permeability is k = nu U / b from the mean
-    velocity averaged over the last ``average_fraction`` of it, and ``error`` = |k / k_ref - 1|
+    The run goes for ``end_time`` [s], or until the steady test (``steady``: the cells'
+    run_control) has held and the last ``average_fraction`` of the run is steady
+    (:func:`verdict_known`; the long-run sweep always runs to its end); the permeability is
+    k = nu U / b from the mean velocity averaged over the last ``average_fraction`` of it, and ``error`` = |k / k_ref - 1|
     against the converged FEM (Stokes) value. Unstable: a guard criterion fired, or the error
     exceeds ``error_bound`` ("inaccurate"). In the Reynolds sweep inertia lowers the true k
     below the Stokes value, so there the error is recorded but not used to classify.
@@ -220,11 +258,13 @@ def run_cell_case(parameter, value, geometry, resolution, fluid, sph, body_force
         # a displacement may not put a particle into the solid: those stay on the lattice
         inside = np.asarray(geometry.solid_mask(moved[:, 0], moved[:, 1]), dtype=bool)
         scene.positions[~inside] = moved[~inside]
-    control, steps_cap = scene_control(parameter, value, scene, scheme, end_time)
+    control, steps_cap = scene_control(parameter, value, scene, scheme, end_time,
+                                       steady=steady)
     entry = {"case": f"{geometry.name}_cell", "parameter": parameter, "value": float(value),
              "resolution": int(resolution), "body_force": float(body_force),
              "numbers": scene_numbers(scene, scheme, control.sample_interval)}
-    result = _guarded_run(scene, scheme, control, entry)
+    until = None if parameter == "long_run" else verdict_known(control, average_fraction)
+    result = _guarded_run(scene, scheme, control, entry, until)
     if result is None:
         return entry
     samples = np.asarray(result.history["mean_u"][1:])
@@ -239,7 +279,7 @@ def run_cell_case(parameter, value, geometry, resolution, fluid, sph, body_force
                  time=float(result.time), max_density_deviation=result.max_density_deviation,
                  error=error, k_darcy=k, scatter=float(tail.std() / abs(tail.mean())),
                  dt=result.dt, sound_speed=result.sound_speed, wall_s=result.wall_s,
-                 steps_cap=steps_cap)
+                 steps_cap=steps_cap, stopped_at_verdict=_stopped_early(result, end_time))
     if parameter == "long_run":
         entry["history"] = _history(result)
         # the FEM's intrinsic mean velocity: the steady value <u_x> of the fluid particles

@@ -40,6 +40,8 @@ rule stability_channel_sweep:
         ),
         fluid=config["fluid"],
         sph=sph_scheme(STUDY_SCHEME, "channel"),
+        # the steady test that ends a run once its verdict is known
+        steady=config["run_control"],
         width=VAL["width"],
         body_force=VAL["poiseuille"]["body_force"],
         code=sph_code("stability.py", "sweeps.py"),
@@ -112,6 +114,8 @@ rule stability_cell_sweep:
         body_force=config["cells"]["body_force"],
         fluid=config["fluid"],
         sph=sph_scheme(STUDY_SCHEME),
+        # the cells' steady test, which ends a run once its verdict is known
+        steady={**config["run_control"], **config["cells"]["sph"]["run_control"]},
         code=sph_code("stability.py", "sweeps.py"),
     script:
         "../scripts/stability_cell.py"

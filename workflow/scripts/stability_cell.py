@@ -12,5 +12,5 @@ threads = jobs.set_threads(smk.threads)
 p = smk.params
 cylinder = regular_cell(p.geometry, "cylinder")
 record = cell_sweep(smk.wildcards.parameter, p.values, p.stability, p.seed, cylinder, p.fluid,
-                    p.sph, p.body_force, io.read_json(smk.input.fem), log)
+                    p.sph, p.body_force, io.read_json(smk.input.fem), log, steady=p.steady)
 io.write_json(smk.output[0], {**record, "threads": threads})

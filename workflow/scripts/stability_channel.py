@@ -10,5 +10,5 @@ log = jobs.setup_logging(smk.log[0])
 threads = jobs.set_threads(smk.threads)
 p = smk.params
 record = channel_sweep(smk.wildcards.parameter, p.values, p.stability, p.fluid, p.sph,
-                       p.width, p.body_force, log)
+                       p.width, p.body_force, log, steady=p.steady)
 io.write_json(smk.output[0], {**record, "threads": threads})
