@@ -22,6 +22,8 @@ SCHEMA_PATH = Path(__file__).with_name("config.schema.yaml")
 # (found without importing sphcore, which would load Numba)
 SOLVER_SCHEMA_PATH = Path(importlib.util.find_spec("sphcore").origin).with_name(
     "parameters.schema.yaml")
+# the run_control keys of the steady test (a run's stop, and a stability run's verdict)
+STEADY_KEYS = ("steady_tolerance", "steady_consecutive", "steady_window")
 
 
 class ConfigError(ValueError):

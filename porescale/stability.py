@@ -29,6 +29,8 @@ from sphcore.porous import porous_cell
 from sphcore.simulation import (Control, NotSteady, Scheme, SimulationDiverged, Solver,
                                 choose_sound_speed, choose_time_step)
 
+from .config import STEADY_KEYS
+
 
 SWITCHES = ("artificial_stress", "xsph", "wall_repulsion", "transport_velocity")
 
@@ -87,7 +89,10 @@ def _scene(resolution, width, body_force, viscosity, disorder, seed):
     return scene
 
 
-STEADY_KEYS = ("steady_tolerance", "steady_consecutive", "steady_window")
+# the sweeps that run to their end time: the long run is there for late growth, and the
+# time-step and Mach sweeps measure the stable region, whose edge a slow growth that
+# passes the steady test first would move outwards
+RUN_TO_THE_END = ("long_run", "time_step_factor", "mach")
 
 
 def verdict_known(control, average_fraction=0.0):
@@ -96,22 +101,25 @@ def verdict_known(control, average_fraction=0.0):
     ``average_fraction`` > 0, the last ``average_fraction`` of the run lies after the steady
     point, so that the tail the error is taken from is steady flow. A run whose verdict is
     known needs no more steps: a guard stops a diverging run by itself, and late growth is
-    what the long-run sweep, which never stops early, is for."""
+    what the long-run sweep is for. The sweeps in :data:`RUN_TO_THE_END` never stop early."""
     steady_at = []
 
     def known(history):
         remaining, needed = history["remaining"], control.steady_consecutive
-        if not steady_at and len(remaining) > needed and \
-                max(remaining[-needed:]) <= control.steady_tolerance:
+        # as sphcore.steady.SteadyDetector: below the tolerance, that many samples in a row
+        steady_now = len(remaining) > needed and \
+            max(remaining[-needed:]) < control.steady_tolerance
+        if steady_now and not steady_at:
             steady_at.append(history["time"][-1])
-        return bool(steady_at) and history["time"][-1] * (1.0 - average_fraction) >= steady_at[0]
+        return steady_now and history["time"][-1] * (1.0 - average_fraction) >= steady_at[0]
 
     return known
 
 
 def _stopped_early(result, end_time):
-    """True when a run ended before ``end_time`` [s] without a guard stop: at its verdict."""
-    return bool(result.time < end_time - 0.5 * result.dt)
+    """True when a run ended before ``end_time`` [s] without a guard stop: at its verdict
+    (on a sample, many steps early; a full run ends within half a step of it or after)."""
+    return bool(result.time < end_time - 1.5 * result.dt)
 
 
 def _guarded_run(scene, scheme, control, entry, until=None):
@@ -196,7 +204,7 @@ def run_case(parameter, value, resolution, width, fluid, sph, end_time, error_bo
     entry = {"case": case, "parameter": parameter, "value": float(value),
              "resolution": int(resolution), "body_force": body_force,
              "numbers": scene_numbers(scene, scheme, control.sample_interval)}
-    until = None if parameter == "long_run" else verdict_known(control)
+    until = None if parameter in RUN_TO_THE_END else verdict_known(control)
     result = _guarded_run(scene, scheme, control, entry, until)
     if result is None:
         return entry
@@ -263,7 +271,7 @@ def run_cell_case(parameter, value, geometry, resolution, fluid, sph, body_force
     entry = {"case": f"{geometry.name}_cell", "parameter": parameter, "value": float(value),
              "resolution": int(resolution), "body_force": float(body_force),
              "numbers": scene_numbers(scene, scheme, control.sample_interval)}
-    until = None if parameter == "long_run" else verdict_known(control, average_fraction)
+    until = None if parameter in RUN_TO_THE_END else verdict_known(control, average_fraction)
     result = _guarded_run(scene, scheme, control, entry, until)
     if result is None:
         return entry

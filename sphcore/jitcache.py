@@ -12,6 +12,7 @@ exclusive lock on a file beside the index, which makes read-modify-write of the 
 import contextlib
 import functools
 import os
+import warnings
 
 from numba.core import caching
 
@@ -29,11 +30,23 @@ def index_lock(index_path):
         return
     os.makedirs(os.path.dirname(os.fspath(index_path)) or ".", exist_ok=True)
     with open(f"{index_path}.lock", "a") as handle:
-        fcntl.flock(handle, fcntl.LOCK_EX)
+        try:
+            fcntl.flock(handle, fcntl.LOCK_EX)
+        except OSError as err:  # a filesystem without flock (e.g. Lustre without -o flock)
+            _warn_unlocked(index_path, err)
+            yield
+            return
         try:
             yield
         finally:
             fcntl.flock(handle, fcntl.LOCK_UN)
+
+
+@functools.lru_cache(maxsize=1)
+def _warn_unlocked(index_path, err):
+    warnings.warn(f"Numba's cache at {os.path.dirname(os.fspath(index_path))} cannot be "
+                  f"locked ({err}): processes must not compile the SPH kernels side by side "
+                  f"there (set NUMBA_CACHE_DIR to a local disk)", RuntimeWarning, stacklevel=3)
 
 
 def _locked(method):

@@ -7,12 +7,13 @@ velocity for the steady-state test, stores the requested snapshots and logs prog
 
 import dataclasses
 import logging
+import math
+import os
 import pickle
 import subprocess
 import sys
-from concurrent.futures import ThreadPoolExecutor
-import math
 import time
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -547,11 +548,16 @@ def _warm_from_stdin():
 def _warm_in_process(scheme, kind):
     command = [sys.executable, "-c", "from sphcore.simulation import _warm_from_stdin; "
                "_warm_from_stdin()"]
+    # compiling is single-threaded; the thread count is not part of Numba's cache key
+    environment = {**os.environ, "NUMBA_NUM_THREADS": "1"}
     done = subprocess.run(command, input=pickle.dumps((scheme, kind)), capture_output=True,
-                          check=False)
+                          check=False, env=environment)
+    messages = done.stderr.decode(errors="replace").strip()
     if done.returncode != 0:
         raise RuntimeError(f"JIT compile of a {kind} variant failed (exit {done.returncode}):"
-                           f"\n{done.stderr.decode(errors='replace')[-3000:]}")
+                           f"\n{messages[-3000:]}")
+    if messages:
+        log.warning("JIT compile of a %s variant: %s", kind, messages[-3000:])
     return float(done.stdout.split()[-1])
 
 

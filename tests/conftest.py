@@ -1,6 +1,8 @@
 import logging
 import math
 import os
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -25,6 +27,23 @@ def pytest_configure(config):
 
         numba.set_num_threads(max(1, min(numba.config.NUMBA_NUM_THREADS,
                                          (os.cpu_count() or 1) // workers)))
+
+
+@pytest.fixture(scope="session")
+def test_yaml_study(tmp_path_factory):
+    """The whole workflow on config/test.yaml in a scratch directory, then Snakemake's own
+    report of it: (work directory, the --report run). Several minutes: for tests marked
+    slow, each also marked ``xdist_group("test_yaml_workflow")`` so that one worker runs it
+    once for all of them."""
+    work = tmp_path_factory.mktemp("test_yaml_study")
+    base = [sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"),
+            "--directory", str(work), "--configfile", str(ROOT / "config" / "test.yaml"),
+            "--cores", "2"]
+    out = subprocess.run(base, capture_output=True, text=True, timeout=1800)
+    assert out.returncode == 0, out.stderr[-4000:]
+    report = subprocess.run(base + ["--report", str(work / "snakemake_report.html")],
+                            capture_output=True, text=True, timeout=600)
+    return work, report
 
 
 @pytest.fixture(autouse=True)

@@ -14,6 +14,10 @@ NU = 1.0e-6
 L = 1.0e-3
 
 
+# one worker for the module: its FEM solution fixture is computed once
+pytestmark = pytest.mark.xdist_group("femref")
+
+
 @pytest.fixture(scope="module")
 def cylinder_solution():
     cell = cylinder_cell(0.564e-3, L)

@@ -13,8 +13,6 @@ import io
 import json
 import os
 import re
-import subprocess
-import sys
 import types
 
 import pytest
@@ -300,24 +298,12 @@ def test_a_substitution_in_a_caption_is_caught():
 
 # --- the real thing: the config/test.yaml workflow -----------------------------------------
 
-@pytest.fixture(scope="module")
-def test_study(tmp_path_factory):
-    work = tmp_path_factory.mktemp("report_study")
-    base = [sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"),
-            "--directory", str(work), "--configfile", str(ROOT / "config" / "test.yaml"),
-            "--cores", "2"]
-    out = subprocess.run(base, capture_output=True, text=True, timeout=1800)
-    assert out.returncode == 0, out.stderr[-4000:]
-    rep = subprocess.run(base + ["--report", str(work / "snakemake_report.html")],
-                         capture_output=True, text=True, timeout=600)
-    return work, rep
-
-
 @pytest.mark.slow
-def test_report_of_the_test_workflow_opens_with_the_answer(test_study):
+@pytest.mark.xdist_group("test_yaml_workflow")
+def test_report_of_the_test_workflow_opens_with_the_answer(test_yaml_study):
     from porescale import io as pio
 
-    work, _ = test_study
+    work, _ = test_yaml_study
     data = pio.read_json(work / "results" / "summary.json")
     assert set(STAGES) <= set(data["study"]["stages"])
     assert data["study"]["wall_s"] >= max(data["study"]["stages"].values())
@@ -325,8 +311,9 @@ def test_report_of_the_test_workflow_opens_with_the_answer(test_study):
 
 
 @pytest.mark.slow
-def test_snakemake_report_builds_without_warnings(test_study):
-    work, rep = test_study
+@pytest.mark.xdist_group("test_yaml_workflow")
+def test_snakemake_report_builds_without_warnings(test_yaml_study):
+    work, rep = test_yaml_study
     assert rep.returncode == 0, rep.stderr[-4000:]
     log = rep.stdout + rep.stderr
     for word in ("(ERROR/", "(WARNING/", "(SEVERE/", "WARNING", "Missing metadata"):

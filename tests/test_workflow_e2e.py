@@ -7,8 +7,6 @@ the dry-run DAG tests and the params and report tests of test_workflow.py."""
 import base64
 import html
 import re
-import subprocess
-import sys
 
 import pytest
 
@@ -17,18 +15,12 @@ from porescale import io
 from summary_contract import assert_summary_contract
 
 
-pytestmark = pytest.mark.slow
+pytestmark = [pytest.mark.slow, pytest.mark.xdist_group("test_yaml_workflow")]
 
 
 @pytest.fixture(scope="module")
-def study(tmp_path_factory):
-    work = tmp_path_factory.mktemp("study")
-    out = subprocess.run(
-        [sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"),
-         "--directory", str(work), "--configfile", str(ROOT / "config" / "test.yaml"),
-         "--cores", "2"], capture_output=True, text=True, timeout=900)
-    assert out.returncode == 0, out.stderr[-4000:]
-    return work
+def study(test_yaml_study):
+    return test_yaml_study[0]
 
 
 def test_summary_follows_the_contract(study):

@@ -2,6 +2,7 @@ import sys
 from pathlib import Path
 
 from porescale import params as job_params
+from porescale.config import STEADY_KEYS
 
 # Validate the configuration once, before any job is scheduled.
 study_config.validate(config)

@@ -41,7 +41,7 @@ rule stability_channel_sweep:
         fluid=config["fluid"],
         sph=sph_scheme(STUDY_SCHEME, "channel"),
         # the steady test that ends a run once its verdict is known
-        steady=config["run_control"],
+        steady={k: config["run_control"][k] for k in STEADY_KEYS},
         width=VAL["width"],
         body_force=VAL["poiseuille"]["body_force"],
         code=sph_code("stability.py", "sweeps.py"),
@@ -115,7 +115,10 @@ rule stability_cell_sweep:
         fluid=config["fluid"],
         sph=sph_scheme(STUDY_SCHEME),
         # the cells' steady test, which ends a run once its verdict is known
-        steady={**config["run_control"], **config["cells"]["sph"]["run_control"]},
+        steady={
+            k: {**config["run_control"], **config["cells"]["sph"]["run_control"]}[k]
+            for k in STEADY_KEYS
+        },
         code=sph_code("stability.py", "sweeps.py"),
     script:
         "../scripts/stability_cell.py"
