@@ -55,7 +55,7 @@ properties:
         items: {$ref: "#/$defs/positive"}
         default: [0.01, 0.1]
         unit: "s"
-        description: "times at which the profiles are compared with the series solution"
+        description: "times at which the profiles are compared with the series solution; each a whole multiple of run_control.sample_interval"
       series_terms: {type: integer, minimum: 10, default: 400, unit: "terms",
                      description: "terms summed in the series solutions of the start-up flows"}
       poiseuille:
@@ -178,7 +178,7 @@ properties:
           average_time: {$ref: "#/$defs/positive", default: 0.2, unit: "s",
                          description: "longest time averaging after steady state"}
           min_average_time: {$ref: "#/$defs/positive", default: 0.1, unit: "s",
-                             description: "shortest time averaging after steady state (with average_tolerance > 0)"}
+                             description: "shortest time averaging after steady state (with average_tolerance > 0); at most average_time"}
           average_tolerance: {$ref: "#/$defs/nonnegative", default: 3.0e-4, unit: "1",
                               description: "relative standard error of the mean velocity at which the averaging stops; 0: always average_time"}
           profile_snapshots: {type: integer, minimum: 1, maximum: 100, default: 5, unit: "snapshots",
@@ -227,7 +227,7 @@ properties:
         required: [side, porosity]
         properties:
           side: {$ref: "#/$defs/positive", default: 0.5e-3, unit: "m",
-                 description: "side of the square obstacle"}
+                 description: "side of the square obstacle; smaller than cells.size"}
           porosity: {$ref: "#/$defs/fraction", default: 0.75, unit: "1",
                      description: "nominal porosity, checked against the geometry"}
       cylinder:
@@ -237,7 +237,7 @@ properties:
         required: [diameter, porosity]
         properties:
           diameter: {$ref: "#/$defs/positive", default: 0.564e-3, unit: "m",
-                     description: "diameter of the cylinder"}
+                     description: "diameter of the cylinder; smaller than cells.size"}
           porosity: {$ref: "#/$defs/fraction", default: 0.75, unit: "1",
                      description: "nominal porosity, checked against the geometry"}
   fem:
@@ -473,7 +473,7 @@ properties:
             items: {type: integer, minimum: 8, maximum: 1024}
             default: [128, 256]
             unit: "pixels"
-            description: "finer rasters (pixels across) of the smoothed field on which the FEM also solves, to extrapolate k to the smooth iso-line"
+            description: "finer rasters (pixels across) of the smoothed field on which the FEM also solves, to extrapolate k to the smooth iso-line; exactly 2 and 4 times media.resolution"
       random:
         description: "the random medium of equal, non-overlapping circular cylinders"
         type: object
@@ -507,7 +507,7 @@ properties:
       average_time: {$ref: "#/$defs/positive", default: 0.3, unit: "s",
                      description: "longest time averaging after steady state"}
       min_average_time: {$ref: "#/$defs/positive", default: 0.1, unit: "s",
-                         description: "shortest time averaging after steady state (with average_tolerance > 0)"}
+                         description: "shortest time averaging after steady state (with average_tolerance > 0); at most average_time"}
       average_tolerance: {$ref: "#/$defs/nonnegative", default: 1.0e-3, unit: "1",
                           description: "relative standard error of the mean velocity at which the averaging stops; 0: always average_time"}
       fem:

@@ -86,7 +86,7 @@ $defs:
           cutoff_ratio: {type: number, exclusiveMinimum: 0, maximum: 1.0, default: 0.5,
                          unit: "1", description: "repulsion cutoff r0 / dx"}
           p1: {type: number, exclusiveMinimum: 0, default: 12, unit: "1",
-               description: "repulsive exponent of the Lennard-Jones force"}
+               description: "repulsive exponent of the Lennard-Jones force; greater than p2"}
           p2: {type: number, exclusiveMinimum: 0, default: 4, unit: "1",
                description: "attractive exponent of the Lennard-Jones force (below p1)"}
       no_slip:
@@ -106,7 +106,7 @@ $defs:
           mode: {enum: [auto, fixed], default: auto, unit: "-",
                  description: "auto: the minimum of the criteria below; fixed: time_step.fixed"}
           fixed: {type: number, exclusiveMinimum: 0, default: 1.0e-4, unit: s,
-                  description: "time step of mode fixed"}
+                  description: "time step of mode fixed; run_control.sample_interval must be a whole multiple of it"}
           max_factor: {type: number, minimum: 1, default: 2.0, unit: "1",
                        description: "a fixed time step above this times the automatic one is refused"}
           allow_unstable: {type: boolean, default: false, unit: "-",
