@@ -124,12 +124,25 @@ def test_readme_is_a_short_manual_without_commit_hashes_or_measured_percentages(
     assert "%" not in outside
 
 
-def test_readme_block_is_what_the_script_writes_for_the_summary_there_is(monkeypatch):
+def test_readme_block_has_the_form_the_script_writes(monkeypatch):
+    """Without the run's summary (results/ is never committed) the block is either the
+    script's no-summary line or a table in the script's form: the run line, then rows of
+    case, quantity and value (`python -m porescale.readme --check` compares the values
+    where the summary exists)."""
     _, block = _readme_parts()
+    monkeypatch.chdir(ROOT)
     if (ROOT / readme.SUMMARY_PATH).exists():
         pytest.skip("a study summary exists: `python -m porescale.readme --check` compares it")
-    monkeypatch.chdir(ROOT)
-    assert block.strip() == readme.render_file(readme.SUMMARY_PATH).strip()
+    if block.strip() == readme.render_file(readme.SUMMARY_PATH).strip():
+        return
+    lines = [line for line in block.strip().splitlines() if line.strip()]
+    assert re.match(r"The study run of commit `[0-9a-f]{12}`", lines[0]), lines[0]
+    assert lines[1:3] == ["| case | quantity | value |", "|---|---|---|"]
+    rendered_quantities = {row.split(" | ")[1] for row in readme.render(SUMMARY).splitlines()
+                           if row.startswith("| ") and row.count(" | ") == 2}
+    for row in lines[3:]:
+        assert row.startswith("| ") and row.endswith(" |") and row.count(" | ") == 2, row
+        assert row.split(" | ")[1] in rendered_quantities, row
 
 
 # --- the headline table ------------------------------------------------------------------------
