@@ -36,8 +36,6 @@ CHANNELS = (("poiseuille", "Poiseuille channel, study scheme"),
 LABELS = {"cells": {"square": "square cell", "cylinder": "cylinder cell"},
           "media": {"berea": "Berea model", "random": "random medium"},
           "samples": {}}
-# characters of the commit shown: enough to name it in git, short enough to read
-COMMIT_CHARACTERS = 12
 
 
 def lookup(data, *path):
@@ -162,23 +160,27 @@ def headline_rows(summary):
 
 
 def run_line(summary, written=None, source=SUMMARY_PATH):
-    """The sentence naming the run the table shows: its commit and date, or that they are
-    missing. ``written``: the summary file's modification time (a datetime), named as the
-    file's time, and only when the summary holds no date of its own."""
+    """The sentence naming the run the table shows: its date and where its commit is
+    recorded (the README carries no commit hash), or that they are missing. ``written``:
+    the summary file's modification time (a datetime), named as the file's time, and only
+    when the summary holds no date of its own."""
     study = lookup(summary, "study")
-    commit = lookup(study, "commit")
     finished = lookup(study, "finished")
     file_time = f" (the file was written on {written:%Y-%m-%d %H:%M})" if written else ""
     if not isinstance(study, dict):
         run = (f"The summary has no `study` key, so the commit and date of its run are "
                f"{MISSING}{file_time}.")
     else:
-        commit_text = (f"`{commit[:COMMIT_CHARACTERS]}`" if isinstance(commit, str)
-                       else MISSING)
-        if isinstance(commit, str) and lookup(study, "dirty"):
-            commit_text += " with uncommitted changes"
         date_text = finished if isinstance(finished, str) else MISSING + file_time
-        run = f"The study run of commit {commit_text}, finished {date_text}."
+        if not isinstance(lookup(study, "commit"), str):
+            code = f"its commit is {MISSING}"
+        elif lookup(study, "dirty"):
+            code = ("with uncommitted changes to the commit that `study.commit` of the summary "
+                    "and the report's first screen name")
+        else:
+            code = "on the commit that `study.commit` of the summary and the report's first "\
+                   "screen name"
+        run = f"The study run finished {date_text}, {code}."
     return f"{run} From `{source}`; norms and units as in `../shared/SUMMARY.md`."
 
 

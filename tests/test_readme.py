@@ -117,9 +117,7 @@ def test_readme_is_a_short_manual_without_commit_hashes_or_measured_percentages(
     assert len(text.splitlines()) <= README_MAX_LINES
     assert text.count(readme.START) == 1 and text.count(readme.END) == 1
     outside, block = _readme_parts()
-    assert not COMMIT_HASH.findall(outside), COMMIT_HASH.findall(outside)
-    # the generated block names at most the one commit of the run it shows
-    assert len(set(COMMIT_HASH.findall(block))) <= 1
+    assert not COMMIT_HASH.findall(text), COMMIT_HASH.findall(text)
     # results (percentages) are only in the generated block
     assert "%" not in outside
 
@@ -136,7 +134,7 @@ def test_readme_block_has_the_form_the_script_writes(monkeypatch):
     if block.strip() == readme.render_file(readme.SUMMARY_PATH).strip():
         return
     lines = [line for line in block.strip().splitlines() if line.strip()]
-    assert re.match(r"The study run of commit `[0-9a-f]{12}`", lines[0]), lines[0]
+    assert re.match(r"The study run finished \d{4}-\d\d-\d\d", lines[0]), lines[0]
     assert lines[1:3] == ["| case | quantity | value |", "|---|---|---|"]
     rendered_quantities = {row.split(" | ")[1] for row in readme.render(SUMMARY).splitlines()
                            if row.startswith("| ") and row.count(" | ") == 2}
@@ -150,7 +148,8 @@ def test_readme_block_has_the_form_the_script_writes(monkeypatch):
 def test_table_renders_every_contract_section_from_the_summary():
     text = readme.render(SUMMARY)
     assert readme.MISSING not in text
-    assert "`0123456789ab`" in text and "finished 2025-06-01T10:21:02+00:00" in text
+    assert "finished 2025-06-01T10:21:02+00:00" in text and "`study.commit`" in text
+    assert not COMMIT_HASH.findall(text)          # the commit is in the summary, not here
     for label in ("Poiseuille channel, study scheme, 40 across", "square cell, 64 across",
                   "cylinder cell, 64 across", "Berea model, 64 across",
                   "random medium, 64 across"):
