@@ -42,11 +42,18 @@ def index_lock(index_path):
             fcntl.flock(handle, fcntl.LOCK_UN)
 
 
-@functools.lru_cache(maxsize=1)
+_UNLOCKED_DIRECTORIES = set()
+
+
 def _warn_unlocked(index_path, err):
-    warnings.warn(f"Numba's cache at {os.path.dirname(os.fspath(index_path))} cannot be "
-                  f"locked ({err}): processes must not compile the SPH kernels side by side "
-                  f"there (set NUMBA_CACHE_DIR to a local disk)", RuntimeWarning, stacklevel=3)
+    """Warn once per cache directory that its files cannot be locked."""
+    directory = os.path.dirname(os.fspath(index_path))
+    if directory in _UNLOCKED_DIRECTORIES:
+        return
+    _UNLOCKED_DIRECTORIES.add(directory)
+    warnings.warn(f"Numba's cache at {directory} cannot be locked ({err}): processes must "
+                  f"not compile the SPH kernels side by side there (set NUMBA_CACHE_DIR to a "
+                  f"local disk)", RuntimeWarning, stacklevel=3)
 
 
 def _locked(method):

@@ -1,6 +1,7 @@
 """Numba's cache is locked for processes that compile side by side (sphcore.jitcache)."""
 
 import threading
+import warnings
 import time
 
 import pytest
@@ -67,3 +68,21 @@ def test_a_variant_that_fails_to_compile_names_its_scene_and_error():
     failed = r"(?s)JIT compile of a corner variant failed.*scene kind 'corner'"
     with pytest.raises(RuntimeError, match=failed):
         jit_warmup_side_by_side({"bad": (Scheme.default(), "corner")}, processes=1)
+
+
+@pytest.mark.skipif(jitcache.fcntl is None, reason="no flock on this platform")
+def test_a_filesystem_without_flock_warns_once_and_runs_unlocked(tmp_path, monkeypatch):
+    def no_flock(handle, operation):
+        raise OSError(38, "Function not implemented")
+
+    monkeypatch.setattr(jitcache.fcntl, "flock", no_flock)
+    ran = []
+    with pytest.warns(RuntimeWarning, match="cannot be locked"):
+        for _ in range(3):
+            with jitcache.index_lock(tmp_path / "f.nbi"):
+                ran.append(True)
+    assert ran == [True, True, True]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")             # no second warning for this directory
+        with jitcache.index_lock(tmp_path / "g.nbi"):
+            pass
