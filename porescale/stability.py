@@ -95,20 +95,18 @@ def _scene(resolution, width, body_force, viscosity, disorder, seed):
 RUN_TO_THE_END = ("long_run", "time_step_factor", "mach")
 
 
-def verdict_known(control, average_fraction=0.0):
+def verdict_known(average_fraction=0.0):
     """``Solver.run``'s ``until`` for a stability run: True once the run's steady test
-    (``control``'s tolerance, window and samples in a row) has held and, with
-    ``average_fraction`` > 0, the last ``average_fraction`` of the run lies after the steady
-    point, so that the tail the error is taken from is steady flow. A run whose verdict is
-    known needs no more steps: a guard stops a diverging run by itself, and late growth is
-    what the long-run sweep is for. The sweeps in :data:`RUN_TO_THE_END` never stop early."""
+    (the run's Control: its tolerance, window and samples in a row) holds and, with
+    ``average_fraction`` > 0, the last ``average_fraction`` of the run lies after the point
+    where it first held, so that the tail the error is taken from is steady flow. A run
+    whose verdict is known needs no more steps: a guard stops a diverging run by itself,
+    and late growth is what the long-run sweep is for. The sweeps in
+    :data:`RUN_TO_THE_END` never stop early."""
     steady_at = []
 
     def known(history):
-        remaining, needed = history["remaining"], control.steady_consecutive
-        # as sphcore.steady.SteadyDetector: below the tolerance, that many samples in a row
-        steady_now = len(remaining) > needed and \
-            max(remaining[-needed:]) < control.steady_tolerance
+        steady_now = history["steady"][-1]
         if steady_now and not steady_at:
             steady_at.append(history["time"][-1])
         return steady_now and history["time"][-1] * (1.0 - average_fraction) >= steady_at[0]
@@ -204,7 +202,7 @@ def run_case(parameter, value, resolution, width, fluid, sph, end_time, error_bo
     entry = {"case": case, "parameter": parameter, "value": float(value),
              "resolution": int(resolution), "body_force": body_force,
              "numbers": scene_numbers(scene, scheme, control.sample_interval)}
-    until = None if parameter in RUN_TO_THE_END else verdict_known(control)
+    until = None if parameter in RUN_TO_THE_END else verdict_known()
     result = _guarded_run(scene, scheme, control, entry, until)
     if result is None:
         return entry
@@ -271,7 +269,7 @@ def run_cell_case(parameter, value, geometry, resolution, fluid, sph, body_force
     entry = {"case": f"{geometry.name}_cell", "parameter": parameter, "value": float(value),
              "resolution": int(resolution), "body_force": float(body_force),
              "numbers": scene_numbers(scene, scheme, control.sample_interval)}
-    until = None if parameter in RUN_TO_THE_END else verdict_known(control, average_fraction)
+    until = None if parameter in RUN_TO_THE_END else verdict_known(average_fraction)
     result = _guarded_run(scene, scheme, control, entry, until)
     if result is None:
         return entry

@@ -437,7 +437,8 @@ class Solver:
         """Run to the stop criterion; return a :class:`RunResult`. Raises on divergence.
 
         ``until``, for a run with stop "time" or "steps": a function of the history so far
-        (``{"time", "mean_u", "remaining"}``, one entry per sample) called after each
+        (``{"time", "mean_u", "remaining", "steady"}``, one entry per sample; ``steady``: the
+        steady test's verdict at that sample) called after each
         sample; the run stops early when it returns True (e.g. once a time average is
         known well enough).
         """
@@ -453,7 +454,7 @@ class Solver:
         out_steps = {int(round(t / self.dt)): t for t in ctl.output_times}
         snapshots, history = {}, {"time": [0.0],
                                   "mean_u": [float(self.particles.velocity[:n, 0].mean())],
-                                  "remaining": [math.inf]}
+                                  "remaining": [math.inf], "steady": [False]}
         tally = {"step": 0, "rebuilds": 0, "largest_dev": 0.0, "steady_time": None}
         start = last_log = time.perf_counter()
         self._log_start()
@@ -469,6 +470,7 @@ class Solver:
             history["time"].append(t)
             history["mean_u"].append(chunk.mean_u)
             history["remaining"].append(detector.remaining[-1])
+            history["steady"].append(steady_now)
             if step in out_steps:
                 snapshots[out_steps[step]] = self._snapshot()
             now = time.perf_counter()

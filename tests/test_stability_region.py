@@ -92,24 +92,25 @@ def test_every_default_scene_is_inside_the_measured_region_with_the_margin(confi
 
 def test_a_stability_run_stops_once_its_verdict_is_known():
     from porescale.stability import verdict_known
-    from sphcore.simulation import Control
 
-    control = Control(stop="time", end_time=1.0, sample_interval=0.01, steady_tolerance=1e-3,
-                      steady_consecutive=3)
-    history = {"time": [0.0], "remaining": [float("inf")]}
-    channel, cell = verdict_known(control), verdict_known(control, average_fraction=0.4)
+    history = {"time": [0.0], "steady": [False]}
+    channel, cell = verdict_known(), verdict_known(average_fraction=0.4)
     stops = {}
     for k in range(1, 101):
         history["time"].append(0.01 * k)
-        # the remaining change falls below the tolerance from t = 0.20 s on
-        history["remaining"].append(1e-2 if k < 20 else 5e-4)
+        # the run's steady test holds from t = 0.22 s on, except at 0.30 s
+        history["steady"].append(k >= 22 and k != 30)
         for name, known in (("channel", channel), ("cell", cell)):
             if name not in stops and known(history):
                 stops[name] = history["time"][-1]
-    # steady once 3 samples in a row are below it (0.22 s); the cell's averaged tail (its
-    # last 40%) must lie after that point: t (1 - 0.4) >= 0.22 s
+    # the channel stops where the test first holds; the cell once its averaged tail (the
+    # last 40%) lies after that point, t (1 - 0.4) >= 0.22 s, and only at a steady sample
     assert stops["channel"] == pytest.approx(0.22)
     assert stops["cell"] == pytest.approx(0.37)
-    never = verdict_known(control)
-    assert not any(never({"time": [0.01 * k], "remaining": [1e-2] * (k + 1)})
+    never = verdict_known()
+    assert not any(never({"time": [0.01 * k], "steady": [False] * (k + 1)})
                    for k in range(1, 50))
+    late = verdict_known(average_fraction=0.4)
+    late({"time": [0.2], "steady": [True]})
+    assert not late({"time": [0.4], "steady": [False]})      # not steady at that sample
+    assert late({"time": [0.41], "steady": [True]})
