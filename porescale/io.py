@@ -51,6 +51,11 @@ def write_json(path, data):
                                             allow_nan=False))
 
 
+def write_text(path, text):
+    """Write ``text`` to ``path`` atomically (see the module docstring)."""
+    _atomic_write(path, lambda f: f.write(text))
+
+
 def write_dataframe(path, frame):
     """Write a pandas DataFrame as CSV atomically."""
     _atomic_write(path, lambda f: frame.to_csv(f, index=False))

@@ -4,6 +4,7 @@ import hashlib
 import logging
 import os
 import platform
+import re
 import sys
 from importlib import metadata
 from pathlib import Path
@@ -42,8 +43,17 @@ def software_versions():
 
 
 def machine():
-    return {"cpus": os.cpu_count(), "platform": platform.platform(),
-            "processor": platform.processor() or platform.machine()}
+    """CPU count, platform and processor of this machine, with the processor's model name
+    where Linux gives it (/proc/cpuinfo)."""
+    out = {"cpus": os.cpu_count(), "platform": platform.platform(),
+           "processor": platform.processor() or platform.machine()}
+    try:
+        model = re.search(r"^model name\s*:\s*(.+)$", Path("/proc/cpuinfo").read_text(), re.M)
+    except OSError:
+        model = None
+    if model:
+        out["cpu_model"] = model.group(1).strip()
+    return out
 
 
 def source_fingerprint(package_dir, exclude=(), only=None):

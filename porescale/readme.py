@@ -13,10 +13,10 @@ left as it is.
 
 import argparse
 import datetime
-import json
-import os
 import sys
 from pathlib import Path
+
+from . import io
 
 START = "<!-- results:start -->"
 END = "<!-- results:end -->"
@@ -200,8 +200,7 @@ def render_file(path):
     if not path.exists():
         return (f"No `{path}` yet: after `bash workflow/run.sh reproduce`, `{COMMAND}` "
                 f"writes the headline results here.")
-    with open(path) as f:
-        summary = json.load(f)
+    summary = io.read_json(path)
     written = datetime.datetime.fromtimestamp(path.stat().st_mtime)
     return render(summary, written, path)
 
@@ -247,9 +246,7 @@ def main(argv=None):
             return 1
         return 0
     if updated != text:
-        partial = args.readme.with_name(f".{args.readme.name}.part")
-        partial.write_text(updated)
-        os.replace(partial, args.readme)
+        io.write_text(args.readme, updated)
     print(f"{args.readme}: results block written from {args.summary}")
     return 0
 

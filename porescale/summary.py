@@ -49,7 +49,7 @@ def build(inputs, entries, media, job_rules, root="."):
     sph_speed = io.read_json(inputs["sph_benchmark"])
     return {
         "software": jobs.software_versions(),
-        "machine": machine(),
+        "machine": jobs.machine(),
         "validation": validation,
         "benchmark": benchmark,
         "cells": {rec["cell"]: rec for rec in map(io.read_json, inputs["cells"])},
@@ -66,19 +66,6 @@ def build(inputs, entries, media, job_rules, root="."):
         "study": study(job_records(job_rules, root), sph_speed, commit(),
                        stages=[r["stage"] for r in job_rules]),
     }
-
-
-def machine():
-    """porescale.jobs.machine, with the processor's model name where Linux gives it."""
-    out = jobs.machine()
-    try:
-        text = Path("/proc/cpuinfo").read_text()
-    except OSError:
-        return out
-    model = re.search(r"^model name\s*:\s*(.+)$", text, re.M)
-    if model:
-        out["cpu_model"] = model.group(1).strip()
-    return out
 
 
 def commit(path=None):

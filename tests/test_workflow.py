@@ -64,12 +64,9 @@ def test_run_control_overrides_and_averaging(config):
 
 def test_report_words_come_from_the_config(config):
     # the report's text of the FEM acceptance and the Berea staircase, from config and data
-    import runpy
+    from porescale.report import berea_fem_words, time_step_words
 
-    report = runpy.run_path(str(ROOT / "workflow" / "scripts" / "report.py"),
-                            run_name="not_a_job", )
-    assert "dt = 0.0001 s" in report["time_step_words"]({"time_step": {"mode": "fixed",
-                                                                       "fixed": 1e-4}})
+    assert "dt = 0.0001 s" in time_step_words({"time_step": {"mode": "fixed", "fixed": 1e-4}})
     media = {"berea": {"fem": {"rasters": [32, 64, 128], "k_pixels": 0.9, "k_darcy": 1.0}}}
-    words = report["berea_fem_words"](media, 32)
+    words = berea_fem_words(media, 32)
     assert "2x and 4x finer" in words and "-10% at 32 pixels" in words
