@@ -15,6 +15,7 @@ from pathlib import Path
 import yaml
 
 from .config import scheme
+from .readme import LABELS
 from .summary import SPEED_BENCHMARK
 
 STYLE = ("body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
@@ -48,7 +49,6 @@ STAGE_WORDS = {
     "benchmark": "solver speed, run time against error",
     "stability": "stability sweeps and region",
 }
-MEDIUM_WORDS = {"berea": "Berea model", "random": "random medium"}
 # a line through two points fits them exactly: linearity needs a third body force
 MIN_DARCY_FORCES = 3
 
@@ -164,7 +164,7 @@ def claims(summary, config):
         rows.append({
             "claim": "Mean velocity is linear in the body force: Darcy flow (figure 7)",
             "paper": "linear",
-            "ours": f"least R&sup2; = {r2:.6f} ({MEDIUM_WORDS.get(name, name)}, "
+            "ours": f"least R&sup2; = {r2:.6f} ({LABELS["media"].get(name, name)}, "
                     f"{forces} body forces)",
             "target": f"R&sup2; &ge; {t['darcy_r2']:g} over at least {MIN_DARCY_FORCES} "
                       "forces",
@@ -175,7 +175,7 @@ def claims(summary, config):
             continue
         ratio = m["sph"]["k_darcy"] / m["k_paper"]
         rows.append({
-            "claim": f"Permeability of the {MEDIUM_WORDS.get(name, name)} (figure 7)",
+            "claim": f"Permeability of the {LABELS["media"].get(name, name)} (figure 7)",
             "paper": f"{num(m['k_paper'], 3)} m&sup2;",
             "ours": f"{num(m['sph']['k_darcy'], 3)} m&sup2; SPH, {num(m['fem']['k_darcy'], 3)} "
                     f"m&sup2; FEM ({ratio:.3g}x the paper's)",
@@ -201,7 +201,7 @@ def geometries(summary, config):
                                 for r in c.get("resolutions", []) if r["resolution"] != n],
                      "target": t["cell_difference"]})
     for name, m in summary.get("media", {}).items():
-        rows.append({"geometry": MEDIUM_WORDS.get(name, name), "kind": "porous medium",
+        rows.append({"geometry": LABELS["media"].get(name, name), "kind": "porous medium",
                      "porosity": m["porosity"], "resolution": m["sph"]["resolution"],
                      "k_sph": m["sph"]["k_darcy"], "k_fem": m["fem"]["k_darcy"],
                      "k_rel_diff": m["k_rel_diff"],

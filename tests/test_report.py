@@ -23,7 +23,7 @@ from jinja2 import Environment, StrictUndefined
 from conftest import ROOT
 from summary_contract import assert_summary_contract
 from porescale import config as study_config
-from porescale import report, summary
+from porescale import readme, report, summary
 
 STORED_SUMMARY = ROOT / "tests" / "data" / "summary_test_yaml.json"
 STAGES = ("validation", "fem", "cells", "media", "benchmark", "stability")
@@ -78,7 +78,7 @@ def check_first_section(page, summary_data):
         assert caption.strip(), "a table without its caption"
     assert "m&sup2;" in claims[0] and "(SPH - FEM) / FEM" in claims[0]
     names = [_text(r[0]) for r in geometries[2]]
-    assert names == list(summary_data["cells"]) + [report.MEDIUM_WORDS[m]
+    assert names == list(summary_data["cells"]) + [readme.LABELS["media"][m]
                                                    for m in summary_data["media"]]
     for row, (name, cell) in zip(geometries[2], summary_data["cells"].items()):
         assert _text(row[6]) == f"{100 * cell['k_rel_diff']:+.2f}%"
