@@ -18,6 +18,12 @@ from .config import scheme
 from .readme import LABELS
 from .summary import SPEED_BENCHMARK
 
+
+def medium_label(name):
+    """A medium's name in words (the README table's label), else its key."""
+    return LABELS["media"].get(name, name)
+
+
 STYLE = ("body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
          "table{border-collapse:collapse;margin:1em 0;font-size:13px}"
          "caption{caption-side:top;text-align:left;font-size:13px;color:#444;padding:2px 0}"
@@ -164,7 +170,7 @@ def claims(summary, config):
         rows.append({
             "claim": "Mean velocity is linear in the body force: Darcy flow (figure 7)",
             "paper": "linear",
-            "ours": f"least R&sup2; = {r2:.6f} ({LABELS["media"].get(name, name)}, "
+            "ours": f"least R&sup2; = {r2:.6f} ({medium_label(name)}, "
                     f"{forces} body forces)",
             "target": f"R&sup2; &ge; {t['darcy_r2']:g} over at least {MIN_DARCY_FORCES} "
                       "forces",
@@ -175,7 +181,7 @@ def claims(summary, config):
             continue
         ratio = m["sph"]["k_darcy"] / m["k_paper"]
         rows.append({
-            "claim": f"Permeability of the {LABELS["media"].get(name, name)} (figure 7)",
+            "claim": f"Permeability of the {medium_label(name)} (figure 7)",
             "paper": f"{num(m['k_paper'], 3)} m&sup2;",
             "ours": f"{num(m['sph']['k_darcy'], 3)} m&sup2; SPH, {num(m['fem']['k_darcy'], 3)} "
                     f"m&sup2; FEM ({ratio:.3g}x the paper's)",
@@ -201,7 +207,7 @@ def geometries(summary, config):
                                 for r in c.get("resolutions", []) if r["resolution"] != n],
                      "target": t["cell_difference"]})
     for name, m in summary.get("media", {}).items():
-        rows.append({"geometry": LABELS["media"].get(name, name), "kind": "porous medium",
+        rows.append({"geometry": medium_label(name), "kind": "porous medium",
                      "porosity": m["porosity"], "resolution": m["sph"]["resolution"],
                      "k_sph": m["sph"]["k_darcy"], "k_fem": m["fem"]["k_darcy"],
                      "k_rel_diff": m["k_rel_diff"],
