@@ -33,6 +33,9 @@ sph:
   xsph:                          # XSPH smoothing of the particle motion
     enabled: true                # [switch]
     eps: 0.3                     # XSPH coefficient [1], 0-1
+  implicit_viscosity:            # the viscous term at the new velocity (Crank-Nicolson)
+    enabled: false               # [switch]; on, the viscous time-step limit does not apply
+    sweeps: 1                    # Jacobi sweeps of its solve per step [sweeps], 1-50
   transport_velocity:            # Adami et al. (2013) particle transport (paper: none); D12
     enabled: false               # [switch]
     background_pressure: 1.0     # p_b [units of rho0 c_s^2], (0, 100]; moves particles only
@@ -82,12 +85,13 @@ run_control:
 schemes:
   paper:
     time_step: {mode: fixed}     # the paper's fixed 1e-4 s
-  corrected:                     # the five changes from the paper's scheme:
+  corrected:                     # the changes from the paper's scheme:
     viscosity_softening: 1.0e-4  # see D10
     density: summation           # see D11
     transport_velocity: {enabled: true}   # see D12
     artificial_stress: {enabled: false}   # see D13
     no_slip: {mode: quadratic}   # see D14
+    implicit_viscosity: {enabled: true}   # where the viscous limit would set dt; see D48
 study_scheme: corrected          # a key of `schemes`
 # The study scheme in the straight channels (validation, benchmark, peer comparison,
 # channel stability study): the terms a laminar channel between mirror walls does not need,

@@ -40,7 +40,9 @@ def stable_region(entries, criteria):
     def binding(e):
         if e["parameter"] != "time_step_factor":
             return "compressibility"
-        return max(criteria, key=lambda n: e["numbers"][n] / criteria[n])
+        # a run with implicit viscosity has no Fourier number: it cannot be charged to it
+        return max((n for n in criteria if n in e["numbers"]),
+                   key=lambda n: e["numbers"][n] / criteria[n])
 
     region = {}
     for number, parameter in SWEEP_OF_NUMBER.items():
@@ -48,6 +50,7 @@ def stable_region(entries, criteria):
         per_case = {}
         for case in sorted({e["case"] for e in runs}):
             mine = [e for e in runs if e["case"] == case]
+            mine = [e for e in mine if number in e["numbers"]]
             fails = [e["numbers"][number] for e in mine
                      if not e["stable"] and binding(e) == number]
             first = min(fails) if fails else None

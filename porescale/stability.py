@@ -27,7 +27,8 @@ import numpy as np
 from sphcore import analytic, scenes
 from sphcore.porous import porous_cell
 from sphcore.simulation import (Control, NotSteady, Scheme, SimulationDiverged, Solver,
-                                choose_sound_speed, choose_time_step)
+                                choose_sound_speed, choose_time_step,
+                                implicit_viscosity_used)
 
 from .config import STEADY_KEYS
 
@@ -68,12 +69,17 @@ def stability_numbers(smoothing_length, dt, sound_speed, velocity_scale, length_
 
 def scene_numbers(scene, scheme, sample_interval):
     """:func:`stability_numbers` of ``scene`` run with ``scheme`` (the time step and sound
-    speed the solver would choose, or the fixed ones)."""
+    speed the solver would choose, or the fixed ones). Without the Fourier number where
+    the run takes the viscous term implicitly (``implicit_viscosity_used``): that step is
+    stable at any Fourier number, so it bounds nothing."""
     c = choose_sound_speed(scene, scheme)
-    dt, _ = choose_time_step(scene, scheme, c, sample_interval)
-    return stability_numbers(scheme.smoothing_length_ratio * scene.spacing, dt, c,
-                             scene.velocity_scale, scene.length_scale, scheme.viscosity,
-                             math.hypot(*scene.body_force))
+    dt, limits = choose_time_step(scene, scheme, c, sample_interval)
+    numbers = stability_numbers(scheme.smoothing_length_ratio * scene.spacing, dt, c,
+                                scene.velocity_scale, scene.length_scale, scheme.viscosity,
+                                math.hypot(*scene.body_force))
+    if implicit_viscosity_used(scheme, dt, limits):
+        del numbers["fourier"]
+    return numbers
 
 
 def _scene(resolution, width, body_force, viscosity, disorder, seed):

@@ -9,9 +9,10 @@ The forces depend on velocity (viscosity) and density (pressure), so plain veloc
 would evaluate them at a lagged state and drop to first order; the predicted state differs
 from the corrected one by O(dt^2), which keeps the trapezoidal update second order while
 costing a single pair pass per step (Groot & Warren 1997's modified Verlet with lambda = 1).
-A steady state is a fixed point (a = 0, drho = 0), so it does not depend on dt, except
-through the transport velocity, whose drift coefficient is (dt / 2) p_b (terms.py): in
-the cylinder cell at 32 across k moves by 0.5-0.8% per doubling of dt (stability study).
+A steady state is a fixed point (a = 0, drho = 0), so it does not depend on dt; the
+transport velocity's drift coefficient is (dt_a / 2) p_b with dt_a the acoustic limit, not
+dt (simulation.scheme_terms). With implicit viscosity (sphcore.viscosity) the step ends with
+the viscous correction, which makes the viscous part Crank-Nicolson.
 
 ``advance`` runs a chunk of steps entirely in Numba and returns a :class:`Chunk` with a
 status code; the Python driver (``sphcore.simulation``) turns a non-zero code into an
@@ -28,6 +29,7 @@ from .boundaries import fluid_surface_distances, solid_boundary_values
 from .neighbours import bin_particles, build_verlet_list, max_displacement
 from .rates import equation_of_state, fluid_rates, summation_density
 from .terms import store_pressure_terms
+from .viscosity import implicit_viscous_correction
 
 STATUS_OK = 0
 STATUS_NONFINITE = 1
@@ -239,6 +241,15 @@ def _solid_values(particles, n, fluid, eos, domain, lists, solid_particles, surf
 
 
 @njit(cache=True)
+def _implicit_viscosity(total_u, particles, n, lists, mirror_walls, implicit):
+    """The implicit viscous correction of the step's velocity (sphcore.viscosity), and the
+    new sum of u_x [m/s]; compiled out (total_u returned) when ``implicit`` is None."""
+    if implicit is None:
+        return total_u
+    return implicit_viscous_correction(particles, n, lists, mirror_walls, implicit)
+
+
+@njit(cache=True)
 def evaluate_rates(particles, n, fluid, eos, domain, lists, terms):
     """The rates of the n fluid particles at the predicted state, after the summation
     density (if the scheme uses it) and the solid particles' boundary values."""
@@ -248,7 +259,8 @@ def evaluate_rates(particles, n, fluid, eos, domain, lists, terms):
     _solid_values(particles, n, fluid, eos, domain, lists, terms.solid_particles,
                   terms.surface_no_slip)
     fluid_rates(particles, fluid, domain, lists, terms.continuity, terms.artificial_stress,
-                terms.xsph, terms.wall_repulsion, terms.transport_velocity, terms.mirror_walls)
+                terms.xsph, terms.wall_repulsion, terms.transport_velocity, terms.mirror_walls,
+                terms.implicit_viscosity)
 
 
 @njit(cache=True)
@@ -292,7 +304,10 @@ def advance(n_steps, dt, particles, n, fluid, eos, domain, lists, terms, guard, 
             if rebuild_neighbours(particles, n, domain, lists) > max_nbr:
                 return Chunk(STATUS_NEIGHBOUR_OVERFLOW, step + 1, largest_dev, rebuilds, -1, 0.0)
         evaluate_rates(particles, n, fluid, eos, domain, lists, terms)
-        sum_mean_u += _correct(particles, n, dt, continuity_density) / n
+        total_u = _implicit_viscosity(_correct(particles, n, dt, continuity_density),
+                                      particles, n, lists, terms.mirror_walls,
+                                      terms.implicit_viscosity)
+        sum_mean_u += total_u / n
         if (step + 1) % guard.check_every == 0 or step == n_steps - 1:
             status, dev, culprit = guard_check(particles, n, eos.rest_density, guard, domain)
             largest_dev = max(largest_dev, dev)

@@ -67,6 +67,14 @@ $defs:
                     description: "XSPH velocity smoothing of the particle motion"}
           eps: {type: number, minimum: 0, maximum: 1, default: 0.3, unit: "1",
                 description: "XSPH coefficient"}
+      implicit_viscosity:
+        type: object
+        additionalProperties: false
+        properties:
+          enabled: {type: boolean, default: false, unit: "-",
+                    description: "the viscous term at the new velocity (Crank-Nicolson, Jacobi sweeps): lifts the viscous time-step limit"}
+          sweeps: {type: integer, minimum: 1, maximum: 50, default: 1, unit: sweeps,
+                   description: "Jacobi sweeps of the implicit viscous solve per step"}
       transport_velocity:
         type: object
         additionalProperties: false
@@ -132,13 +140,14 @@ $defs:
     allOf:
       - {$ref: "#/$defs/sph_overrides"}
       - required: [smoothing_length_ratio, skin_ratio, sort_by_cell, viscosity_softening, density,
-                   equation_of_state, artificial_stress, xsph, transport_velocity, wall_repulsion,
-                   no_slip, time_step, guard]
+                   equation_of_state, artificial_stress, xsph, implicit_viscosity, transport_velocity,
+                   wall_repulsion, no_slip, time_step, guard]
         properties:
           equation_of_state: {required: [gamma, sound_speed, density_variation,
                                          background_pressure]}
           artificial_stress: {required: [enabled, eps1, eps2, exponent]}
           xsph: {required: [enabled, eps]}
+          implicit_viscosity: {required: [enabled, sweeps]}
           transport_velocity: {required: [enabled, background_pressure]}
           wall_repulsion: {required: [enabled, strength, cutoff_ratio, p1, p2]}
           no_slip: {required: [mode, max_ratio, min_distance]}

@@ -62,7 +62,7 @@ def pair_momentum(me, particles, j, dx, dy, uij, vij, fluid, stress):
     """Pressure (with artificial stress) and viscous acceleration [m/s^2] of pair (i, j) on
     particle i (``me``, a :class:`Particle`) at separation (dx, dy) [m] and relative
     velocity (uij, vij) [m/s]; also W, grad_i W, r and 1/r for the other terms (see
-    :func:`sphcore.kernel.pair_kernel`)."""
+    :func:`sphcore.kernel.pair_kernel`), and the viscous weight [1/s]."""
     prs = particles.pressure_terms
     h = fluid.smoothing_length
     r2, r, inv_r, w, dwdr, gx, gy = pair_kernel(dx, dy, 1.0 / h, norm_2d(h))
@@ -73,14 +73,16 @@ def pair_momentum(me, particles, j, dx, dy, uij, vij, fluid, stress):
     visc = morris_viscosity(fluid.mass, fluid.viscosity, me.inv_rho, prs[j, 3], r, dwdr, r2,
                             fluid.viscosity_softening)
     fx, fy = pair_acceleration(visc, weight, fluid.mass, uij, vij, gx, gy)
-    return fx, fy, w, gx, gy, r, inv_r
+    return fx, fy, w, gx, gy, r, inv_r, visc
 
 
 @njit(cache=True, fastmath=PAIR_LOOP_FASTMATH)
 def _fluid_pair_sums(particles, me, thread, scratch, fluid, domain, lists, continuity,
-                     stress, xsph_eps, transport_coef):
+                     stress, xsph_eps, transport_coef, implicit):
     """Sums (ax, ay, drho, drift x, drift y) of i over its fluid pairs j > i; j's shares go
-    to this thread's slice of ``scratch``, the scatter buffer (passed in: see state.py)."""
+    to this thread's slice of ``scratch``, the scatter buffer (passed in: see state.py).
+    With implicit viscosity (``implicit``, a :class:`sphcore.viscosity.ImplicitViscosity`,
+    else None) each pair's c_ij = minus its viscous weight [1/s] is stored there."""
     pos, vel, rho = particles.position, particles.velocity_predicted, particles.density_predicted
     prs, nbr = particles.pressure_terms, lists.pairs
     ax = ay = rate = sx = sy = 0.0
@@ -90,7 +92,10 @@ def _fluid_pair_sums(particles, me, thread, scratch, fluid, domain, lists, conti
         dy = min_image(me.y - pos[j, 1], domain.ly, domain.periodic_y)
         uij = me.u - vel[j, 0]
         vij = me.v - vel[j, 1]
-        fx, fy, w, gx, gy, _, _ = pair_momentum(me, particles, j, dx, dy, uij, vij, fluid, stress)
+        fx, fy, w, gx, gy, _, _, visc = pair_momentum(me, particles, j, dx, dy, uij, vij, fluid,
+                                                      stress)
+        if implicit is not None:
+            implicit.pair_coefficient[me.index, k] = -visc
         ax += fx
         ay += fy
         scratch[thread, j, 0] -= fx
@@ -119,14 +124,14 @@ def _fluid_pair_sums(particles, me, thread, scratch, fluid, domain, lists, conti
 
 
 @njit(cache=True, fastmath=PAIR_LOOP_FASTMATH)
-def _side_pair_sums(particles, me, sums, fluid, domain, lists, continuity, stress, xsph_eps,
-                    repulsion, transport_coef, mirror_walls):
-    """``sums`` (ax, ay, drho, drift x, drift y) of i continued over its side list: solid
+def _side_pair_sums(particles, me, fluid, domain, lists, continuity, stress, xsph_eps,
+                    repulsion, transport_coef, mirror_walls, implicit):
+    """Sums (ax, ay, drho, drift x, drift y) of i over its side list: solid
     particles (which also repel fluid closer than the repulsion cutoff) and mirror images
-    across walls, with ghost velocities."""
+    across walls, with ghost velocities; ``implicit`` as in :func:`_fluid_pair_sums`."""
     pos, vel, rho = particles.position, particles.velocity_predicted, particles.density_predicted
     prs, n_fluid = particles.pressure_terms, lists.side_count.shape[0]
-    ax, ay, rate, sx, sy = sums
+    ax = ay = rate = sx = sy = 0.0
     i = me.index
     for k in range(lists.side_count[i]):
         j = lists.side[i, k]
@@ -139,8 +144,10 @@ def _side_pair_sums(particles, me, sums, fluid, domain, lists, continuity, stres
         dy = min_image(me.y - yj, domain.ly, domain.periodic_y)
         uij = me.u - uj
         vij = me.v - vj
-        fx, fy, w, gx, gy, r, inv_r = pair_momentum(me, particles, j, dx, dy, uij, vij, fluid,
-                                                    stress)
+        fx, fy, w, gx, gy, r, inv_r, visc = pair_momentum(me, particles, j, dx, dy, uij, vij,
+                                                          fluid, stress)
+        if implicit is not None:
+            implicit.side_coefficient[i, k] = -visc
         fluid_j = j < n_fluid          # a mirror image of a fluid particle
         ax += fx
         ay += fy
@@ -186,12 +193,13 @@ def _reduced_sums(scratch, i, fluid):
 
 @njit(cache=True, parallel=True, fastmath=PAIR_LOOP_FASTMATH)
 def fluid_rates(particles, fluid, domain, lists, continuity, stress, xsph_eps, repulsion,
-                transport_coef, mirror_walls):
+                transport_coef, mirror_walls, implicit):
     """Fill acceleration [m/s^2], density_rate [kg/(m^3 s)] (continuity density only) and
     drift [m/s] (XSPH and transport velocity) of the fluid particles, from the predicted
     state. The optional terms (fields of :class:`sphcore.state.Terms`) are None when off:
     continuity, artificial stress, XSPH eps, wall repulsion, transport coefficient
-    (p_b dt / 2 [Pa s]) and mirror walls.
+    (p_b dt_a / 2 [Pa s]) and mirror walls; with implicit viscosity (``implicit`` not None)
+    the pairs' viscous coefficients are stored for its solve.
 
     First pass: every fluid particle's pair sums, its own and its partners' shares, into
     the per-thread scatter buffer; second pass: the threads' sums reduced into the rates,
@@ -202,16 +210,17 @@ def fluid_rates(particles, fluid, domain, lists, continuity, stress, xsph_eps, r
     for i in prange(n_fluid):
         thread = get_thread_id()
         me = particle(particles, i)
-        sums = _fluid_pair_sums(particles, me, thread, scratch, fluid, domain, lists,
-                                continuity, stress, xsph_eps, transport_coef)
-        ax, ay, rate, sx, sy = _side_pair_sums(particles, me, sums, fluid, domain, lists,
-                                               continuity, stress, xsph_eps, repulsion,
-                                               transport_coef, mirror_walls)
-        scratch[thread, i, 0] += ax
-        scratch[thread, i, 1] += ay
-        scratch[thread, i, 2] += rate
-        scratch[thread, i, 3] += sx
-        scratch[thread, i, 4] += sy
+        ax, ay, rate, sx, sy = _fluid_pair_sums(particles, me, thread, scratch, fluid, domain,
+                                                lists, continuity, stress, xsph_eps,
+                                                transport_coef, implicit)
+        sax, say, srate, ssx, ssy = _side_pair_sums(particles, me, fluid, domain, lists,
+                                                    continuity, stress, xsph_eps, repulsion,
+                                                    transport_coef, mirror_walls, implicit)
+        scratch[thread, i, 0] += ax + sax
+        scratch[thread, i, 1] += ay + say
+        scratch[thread, i, 2] += rate + srate
+        scratch[thread, i, 3] += sx + ssx
+        scratch[thread, i, 4] += sy + ssy
     for i in prange(n_fluid):
         ax, ay, rate, sx, sy = _reduced_sums(scratch, i, fluid)
         if repulsion is not None:

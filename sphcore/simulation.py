@@ -20,7 +20,7 @@ import numpy as np
 
 from porescale.geometry import cylinder_cell
 
-from . import integrator, parameters
+from . import integrator, parameters, viscosity
 from .boundaries import surface_distances
 from .eos import reference_pressure
 from .kernel import SUPPORT, w_quintic
@@ -102,6 +102,8 @@ class Scheme:
     artificial_stress_exponent: int
     xsph: bool
     xsph_eps: float
+    implicit_viscosity: bool
+    implicit_viscosity_sweeps: int
     transport_velocity: bool
     transport_velocity_background_pressure: float  # [rho0 c_s^2]
     wall_repulsion: bool
@@ -207,6 +209,7 @@ class RunResult:
     wall_s: float
     max_density_deviation: float
     list_rebuilds: int
+    implicit_viscosity: bool        # the viscous term taken implicitly (sphcore.viscosity)
     history: dict = field(default_factory=dict)   # "time", "mean_u", "remaining"
 
     @property
@@ -234,6 +237,10 @@ def choose_time_step(scene, scheme, sound_speed, sample_interval):
     limits = time_step_limits(h, sound_speed, scene.velocity_scale, scheme.viscosity,
                               math.hypot(*scene.body_force), scheme.time_step_cfl,
                               scheme.time_step_viscous, scheme.time_step_force)
+    # the limits the time step must keep: with implicit viscosity (stable at any dt,
+    # sphcore.viscosity) the viscous one does not bind
+    binding = {k: v for k, v in limits.items()
+               if not (scheme.implicit_viscosity and k == "viscous")}
     if scheme.time_step_mode == "fixed":
         dt = scheme.time_step_fixed
         ratio = sample_interval / dt
@@ -241,24 +248,36 @@ def choose_time_step(scene, scheme, sound_speed, sample_interval):
             raise ValueError(
                 f"sph.time_step.fixed = {dt} s does not divide run_control.sample_interval = "
                 f"{sample_interval} s into whole steps; choose a divisor")
-        auto = min(limits.values())
+        auto = min(binding.values())
         if dt > scheme.time_step_max_factor * auto and not scheme.time_step_allow_unstable:
             raise ValueError(
                 f"sph.time_step.fixed = {dt:g} s is not allowed for this scene; allowed: up to "
                 f"sph.time_step.max_factor = {scheme.time_step_max_factor:g} x the automatic "
-                f"step {auto:.4g} s ({min(limits, key=limits.get)}-limited), the measured "
+                f"step {auto:.4g} s ({min(binding, key=binding.get)}-limited), the measured "
                 f"stable region; set sph.time_step.allow_unstable: true to run it anyway")
         if dt > auto:
             log.warning("fixed time step %.4g s is above the Morris limit %.4g s (%s)", dt,
-                        auto, min(limits, key=limits.get))
+                        auto, min(binding, key=binding.get))
         return dt, limits
-    n = math.ceil(sample_interval / min(limits.values()) - 1e-9)
+    n = math.ceil(sample_interval / min(binding.values()) - 1e-9)
     return sample_interval / n, limits
 
 
-def scheme_terms(scene, scheme, dt, sound_speed, p0):
+def implicit_viscosity_used(scheme, dt, limits):
+    """Whether a run at time step dt [s] with these limits takes the viscous term
+    implicitly: the scheme allows it and dt is above the explicit viscous limit. Below it
+    the explicit step is stable and cheaper (the implicit one costs about 30% more per
+    step), so a scene whose step another limit sets runs explicitly."""
+    return bool(scheme.implicit_viscosity) and dt > limits["viscous"]
+
+
+def scheme_terms(scene, scheme, acoustic_time_step, sound_speed, p0):
     """The :class:`Terms` of a scheme on a scene: each optional term's parameters, None
-    where it is off (Numba then compiles the pair loops without it)."""
+    where it is off (Numba then compiles the pair loops without it).
+
+    The transport velocity's coefficient is (dt_a / 2) p_b with dt_a [s] the acoustic
+    time-step limit cfl h / (c_s + V), not the step the run takes: so its strength, and
+    with it the steady state, does not depend on which limit sets dt (docs/decisions.md)."""
     dx = scene.spacing
     h = scheme.smoothing_length_ratio * dx
     v_scale = max(scene.velocity_scale, 1e-30)
@@ -268,7 +287,7 @@ def scheme_terms(scene, scheme, dt, sound_speed, p0):
     repulsion = WallRepulsion(float(scheme.wall_repulsion_strength * v_scale**2),
                               float(scheme.wall_repulsion_cutoff_ratio * dx),
                               float(scheme.wall_repulsion_p1), float(scheme.wall_repulsion_p2))
-    transport = float(0.5 * dt * scheme.transport_velocity_background_pressure
+    transport = float(0.5 * acoustic_time_step * scheme.transport_velocity_background_pressure
                       * scheme.rest_density * sound_speed**2)
     walls = MirrorWalls(float(scene.u_wall_bottom), float(scene.u_wall_top))
     return Terms(
@@ -279,7 +298,8 @@ def scheme_terms(scene, scheme, dt, sound_speed, p0):
         transport_velocity=transport if scheme.transport_velocity else None,
         mirror_walls=walls if (scene.wall_bottom or scene.wall_top) else None,
         solid_particles=True if scene.n_solid > 0 else None,
-        surface_no_slip=surface_no_slip(scene, scheme))
+        surface_no_slip=surface_no_slip(scene, scheme),
+        implicit_viscosity=None)
 
 
 def surface_no_slip(scene, scheme):
@@ -350,7 +370,12 @@ class Solver:
         self.domain = Domain(float(scene.lx), float(scene.ly), bool(scene.periodic_x),
                              bool(scene.periodic_y), bool(scene.wall_bottom),
                              bool(scene.wall_top))
-        self.terms = scheme_terms(scene, scheme, self.dt, self.sound_speed, p0)
+        self.terms = scheme_terms(scene, scheme, self.dt_limits["cfl"], self.sound_speed, p0)
+        self.implicit_viscosity = implicit_viscosity_used(scheme, self.dt, self.dt_limits)
+        if self.implicit_viscosity:
+            self.terms = self.terms._replace(implicit_viscosity=viscosity.allocate(
+                scheme.implicit_viscosity_sweeps, self.dt, scene.n_fluid, self.n_total,
+                self.lists.pairs.shape[1]))
         self.guard = Guard(int(scheme.guard_check_every),
                            float(scheme.guard_max_density_deviation),
                            float(scheme.guard_max_mach * self.sound_speed),
@@ -412,6 +437,9 @@ class Solver:
         limits = self.dt_limits
         binding = (min(limits, key=limits.get) if self.scheme.time_step_mode == "auto"
                    else "fixed")
+        if self.implicit_viscosity:
+            binding = (f"{'fixed' if self.scheme.time_step_mode == 'fixed' else 'cfl'}; "
+                       f"viscous term implicit")
         log.info("%s: %d particles, dt = %.4g s (%s-limited; limits %s), c_s = %.4g m/s, "
                  "stop = %s", self.scene.name, self.scene.n_fluid, self.dt, binding,
                  ", ".join(f"{k} {v:.3g}" for k, v in limits.items()), self.sound_speed,
@@ -504,7 +532,8 @@ class Solver:
                          steady=steady, steady_time=tally["steady_time"],
                          steady_remaining=detector.remaining[-1], wall_s=wall,
                          max_density_deviation=tally["largest_dev"],
-                         list_rebuilds=tally["rebuilds"], history=history)
+                         list_rebuilds=tally["rebuilds"],
+                         implicit_viscosity=self.implicit_viscosity, history=history)
 
 
 def run(scene, scheme, control):

@@ -122,10 +122,12 @@ class Terms(NamedTuple):
     artificial_stress: object        # ArtificialStress or None
     xsph: object                     # XSPH coefficient eps, or None
     wall_repulsion: object           # WallRepulsion or None
-    transport_velocity: object       # p_b dt / 2 [Pa s] of the transport velocity, or None
+    transport_velocity: object       # p_b dt_a / 2 [Pa s] of the transport velocity (dt_a the
+                                     # acoustic time-step limit), or None
     mirror_walls: object             # MirrorWalls, or None in a scene without walls
     solid_particles: object          # True in a scene with solid particles, else None
     surface_no_slip: object          # SurfaceNoSlip, or None (Adami's no-slip, or no solid)
+    implicit_viscosity: object       # viscosity.ImplicitViscosity, or None (explicit)
 
 
 class NeighbourLists(NamedTuple):

@@ -56,7 +56,7 @@ def test_continuity_sees_solid_particles_at_rest(config):
     t = solver.terms
     fluid_rates(p, solver.fluid, solver.domain, solver.lists, t.continuity,
                 t.artificial_stress, t.xsph, t.wall_repulsion, t.transport_velocity,
-                t.mirror_walls)
+                t.mirror_walls, t.implicit_viscosity)
     assert np.abs(p.density_rate[:n]).max() == 0.0
 
 

@@ -449,7 +449,9 @@ def test_stability_run_classifies_stable_and_unstable(config):
     sph = scheme_config(config, config["study_scheme"])
     ok = run_case("time_step_factor", 1.0, 16, 1e-3, config["fluid"], sph, 0.05, 0.05)
     assert ok["stable"] and ok["reason"] == "ok" and ok["error"] < 0.05
-    bad = run_case("time_step_factor", 8.0, 16, 1e-3, config["fluid"], sph, 0.05, 0.05)
+    # with the implicit viscous step the acoustic limit is the one crossed, and the
+    # instability needs ~35 steps to show
+    bad = run_case("time_step_factor", 8.0, 16, 1e-3, config["fluid"], sph, 0.5, 0.05)
     assert not bad["stable"] and bad["steps"] < 200
     assert bad["reason"] in ("Mach limit", "non-finite state", "density deviation",
                              "particle left the fluid domain", "particle clumping")

@@ -81,8 +81,10 @@ def test_every_default_scene_is_inside_the_measured_region_with_the_margin(confi
     assert any("cylinder cell 128" in s for s in labels)
     assert any("media" in s and "0.8" in s for s in labels)
     assert any(not d["automatic"] for d in checked)       # the paper's fixed step
+    assert any("fourier" not in d["numbers"] for d in checked)   # implicit viscosity
     for d in checked:
-        assert set(d["margins"]) == set(measured), d["scene"]
+        # a scene whose viscous term is implicit has no Fourier bound
+        assert set(d["margins"]) == set(measured) & set(d["numbers"]), d["scene"]
         least = min(d["margins"], key=d["margins"].get)
         required = margin if d["automatic"] else 1.0
         assert d["margins"][least] >= required, (

@@ -39,7 +39,16 @@ rule stability_channel_sweep:
             else STAB["sweeps"][w.parameter]
         ),
         fluid=config["fluid"],
-        sph=sph_scheme(STUDY_SCHEME, "channel"),
+        # the viscous check measures the explicit step's viscous bound, which the scenes
+        # that run explicitly (those whose step another limit sets) rely on
+        sph=lambda w: (
+            study_config.deep_merge(
+                sph_scheme(STUDY_SCHEME, "channel"),
+                {"implicit_viscosity": {"enabled": False}},
+            )
+            if w.parameter == "viscous_check"
+            else sph_scheme(STUDY_SCHEME, "channel")
+        ),
         # the steady test that ends a run once its verdict is known
         steady={k: config["run_control"][k] for k in STEADY_KEYS},
         width=VAL["width"],

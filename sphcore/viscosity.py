@@ -1,0 +1,144 @@
+"""Implicit viscosity: the Morris viscous term taken at the new velocity, trapezoidal in time
+(Crank-Nicolson), solved matrix-free by Jacobi sweeps over the Verlet lists.
+
+The explicit step (``integrator``) ends with the trapezoidal velocity
+    v_T = v^n + dt/2 (a^n + a^{n+1}(v*)),
+whose viscous part at n+1 is taken at the predicted velocity v*. Taking it at v^{n+1}
+instead gives v^{n+1} = v_T + dt/2 L (v^{n+1} - v*), L the Morris operator
+(L v)_i = sum_j c_ij (v_j - v_i) with c_ij = -m nu (1/rho_i + 1/rho_j) r dW/dr / (r^2 + eta^2)
+> 0, frozen at the predicted state. So the correction e = v^{n+1} - v* solves
+    (1 + dt/2 D_i) e_i - dt/2 sum_j c_ij s_j e_j = (v_T - v*)_i,     D_i = sum_j c_ij,
+with s_j = 1 for a fluid partner, -1 for a mirror image across a wall (its ghost velocity
+2 U - u is minus the partner's in the difference e), and e_j = 0 for a solid particle
+(its boundary value is lagged). On v' = -lambda v this step multiplies v by
+(2 - z) / (2 + z), z = lambda dt: the Crank-Nicolson factor, stable for every dt, so the
+viscous time-step limit no longer binds. The system is diagonally dominant
+(|off-diagonal| = dt/2 D_i against 1 + dt/2 D_i), so Jacobi sweeps from e = v_T - v*
+converge at the rate (dt/2 D) / (1 + dt/2 D) per sweep.
+"""
+
+from typing import NamedTuple
+
+import numpy as np
+from numba import get_thread_id, njit, prange
+
+from .kernel import PAIR_LOOP_FASTMATH
+from .neighbours import IMAGE_REAL
+
+
+class ImplicitViscosity(NamedTuple):
+    """Parameters and work arrays of the implicit viscous solve (SI units)."""
+
+    sweeps: int                      # Jacobi sweeps per step
+    half_dt: float                   # dt / 2 [s]
+    pair_coefficient: np.ndarray     # (N, width) c_ij [1/s] of the rows of lists.pairs
+    side_coefficient: np.ndarray     # (n_fluid, width) c_ij [1/s] of lists.side
+    diagonal: np.ndarray             # (n_fluid,) D_i = sum_j c_ij [1/s]
+    correction: np.ndarray           # (n_fluid, 2) e [m/s], the current iterate
+    correction_next: np.ndarray      # (n_fluid, 2) [m/s], the next one
+    right_side: np.ndarray           # (n_fluid, 2) v_T - v* [m/s]
+
+
+def allocate(sweeps, dt, n_fluid, n_total, width):
+    """Zeroed :class:`ImplicitViscosity` for ``sweeps`` Jacobi sweeps at time step dt [s]."""
+    return ImplicitViscosity(
+        sweeps=int(sweeps), half_dt=float(0.5 * dt),
+        pair_coefficient=np.zeros((n_total, width)), side_coefficient=np.zeros((n_fluid, width)),
+        diagonal=np.zeros(n_fluid), correction=np.zeros((n_fluid, 2)),
+        correction_next=np.zeros((n_fluid, 2)), right_side=np.zeros((n_fluid, 2)))
+
+
+@njit(cache=True, parallel=True, fastmath=PAIR_LOOP_FASTMATH)
+def _sweep(lists, mirror_walls, implicit, current, following, first):
+    """One Jacobi sweep: ``following`` from ``current`` (both (n_fluid, 2) [m/s]); the
+    ``first`` sweep of a step also sums the diagonal D_i of the step's coefficients."""
+    nbr, side, scratch = lists.pairs, lists.side, lists.scatter
+    pair_c, side_c, diagonal = (implicit.pair_coefficient, implicit.side_coefficient,
+                                implicit.diagonal)
+    n_fluid = lists.side_count.shape[0]
+    for i in prange(n_fluid):
+        thread = get_thread_id()
+        ex, ey = current[i, 0], current[i, 1]
+        sx = sy = total = 0.0
+        for k in range(lists.pair_count[i]):
+            j = nbr[i, k]
+            c = pair_c[i, k]
+            sx += c * current[j, 0]
+            sy += c * current[j, 1]
+            scratch[thread, j, 0] += c * ex
+            scratch[thread, j, 1] += c * ey
+            if first:
+                total += c
+                scratch[thread, j, 2] += c
+        for k in range(lists.side_count[i]):
+            c = side_c[i, k]
+            if first:
+                total += c
+            if mirror_walls is not None:
+                # a mirror image's ghost velocity 2 U - u differs by -e from the partner's
+                j = side[i, k]
+                sign = 1.0 if lists.side_image[i, k] == IMAGE_REAL else -1.0
+                sx += sign * c * current[j, 0]
+                sy += sign * c * current[j, 1]
+            # a solid particle's boundary value is lagged: e_j = 0
+        scratch[thread, i, 0] += sx
+        scratch[thread, i, 1] += sy
+        scratch[thread, i, 2] += total
+    half_dt = implicit.half_dt
+    rhs = implicit.right_side
+    for i in prange(n_fluid):
+        sx = sy = total = 0.0
+        for thread in range(scratch.shape[0]):
+            sx += scratch[thread, i, 0]
+            sy += scratch[thread, i, 1]
+            total += scratch[thread, i, 2]
+            scratch[thread, i, 0] = 0.0
+            scratch[thread, i, 1] = 0.0
+            scratch[thread, i, 2] = 0.0
+        if first:
+            diagonal[i] = total
+        inv = 1.0 / (1.0 + half_dt * diagonal[i])
+        following[i, 0] = (rhs[i, 0] + half_dt * sx) * inv
+        following[i, 1] = (rhs[i, 1] + half_dt * sy) * inv
+
+
+@njit(cache=True, parallel=True)
+def _right_side(particles, n, implicit):
+    vel, pred, rhs, e = (particles.velocity, particles.velocity_predicted, implicit.right_side,
+                         implicit.correction)
+    for i in prange(n):
+        for c in range(2):
+            rhs[i, c] = vel[i, c] - pred[i, c]
+            e[i, c] = rhs[i, c]
+
+
+@njit(cache=True, parallel=True)
+def _apply(particles, n, implicit, correction):
+    """v^{n+1} = v* + e, and the step's acceleration made the one at v^{n+1}: a += L e,
+    with L e = (e - r) / (dt/2) from the implicit equation. Without it the next step's
+    predictor and trapezoid would take the viscous acceleration at v*, whose explicit
+    error grows without bound beyond the viscous limit (growth 2.8 per step at z = 3);
+    with it the step is Crank-Nicolson's. Returns the sum of u_x [m/s]."""
+    vel, pred, acc, rhs = (particles.velocity, particles.velocity_predicted,
+                           particles.acceleration, implicit.right_side)
+    inv_half_dt = 1.0 / implicit.half_dt
+    total_u = 0.0
+    for i in prange(n):
+        for c in range(2):
+            vel[i, c] = pred[i, c] + correction[i, c]
+            acc[i, c] += (correction[i, c] - rhs[i, c]) * inv_half_dt
+        total_u += vel[i, 0]
+    return total_u
+
+
+@njit(cache=True)
+def implicit_viscous_correction(particles, n, lists, mirror_walls, implicit):
+    """Replace the n fluid particles' explicit trapezoidal velocity by the implicit one
+    (module docstring), after ``implicit.sweeps`` Jacobi sweeps with the coefficients that
+    the step's rate pass stored (``rates.fluid_rates``); return the sum of u_x [m/s]."""
+    _right_side(particles, n, implicit)
+    current, following = implicit.correction, implicit.correction_next
+    for sweep in range(implicit.sweeps):
+        _sweep(lists, mirror_walls, implicit, current, following, sweep == 0)
+        current, following = following, current
+    return _apply(particles, n, implicit, current)

@@ -1,0 +1,64 @@
+"""The implicit viscous step (sphcore.viscosity): Crank-Nicolson in time, stable beyond the
+explicit viscous limit, and the same start-up flow as the explicit step."""
+
+import pytest
+
+from porescale import validation
+from porescale.config import deep_merge, scheme as scheme_config
+from sphcore.simulation import SimulationDiverged
+
+FLOW = {"body_force": 0.02}
+WIDTH = 1.0e-3
+
+
+def _channel_scheme(config, **sph):
+    return deep_merge(scheme_config(config, config["study_scheme"], "channel"), sph)
+
+
+def _startup(config, sph, resolution=40, end_time=0.1):
+    rc = dict(config["run_control"], stop="time", end_time=end_time)
+    record, _, _ = validation.run_channel("poiseuille", resolution, WIDTH, config["fluid"], sph,
+                                          rc, FLOW, output_times=(0.01, 0.1)[:2 if end_time >= 0.1 else 1])
+    return record
+
+
+def test_a_scene_whose_step_another_limit_sets_runs_explicitly(config):
+    # at 20 across the acoustic limit sets dt, so the implicit step would only cost more
+    record = _startup(config, _channel_scheme(config, implicit_viscosity={"enabled": True}),
+                      resolution=20, end_time=0.01)
+    assert not record["implicit_viscosity"]
+    assert record["dt"] <= min(record["dt_limits"].values())
+
+
+def test_implicit_step_at_the_acoustic_limit_gives_the_explicit_start_up_flow(config):
+    # at 40 across the explicit step is viscous-limited (1.12e-4 s); the implicit one runs at
+    # the acoustic limit (1.72e-4 s). Measured L2 errors against the series, both: 2.94e-4
+    # at 0.01 s, 5.45e-4 at 0.1 s (the spatial error); the time error is far below them
+    explicit = _startup(config, _channel_scheme(config, implicit_viscosity={"enabled": False}))
+    implicit = _startup(config, _channel_scheme(config, implicit_viscosity={"enabled": True}))
+    assert not explicit["implicit_viscosity"] and implicit["implicit_viscosity"]
+    assert explicit["dt"] <= explicit["dt_limits"]["viscous"]
+    assert implicit["dt"] > 1.5 * explicit["dt"]
+    assert implicit["steps"] < 0.67 * explicit["steps"]
+    for k in (0, 1):
+        assert implicit["l2_rel_error"][k] < 1e-3
+        assert implicit["l2_rel_error"][k] == pytest.approx(explicit["l2_rel_error"][k],
+                                                            rel=0.02)
+
+
+@pytest.mark.parametrize("sweeps", [1, 3])
+def test_implicit_step_is_stable_where_the_explicit_one_diverges(config, sweeps):
+    # a fixed dt of 3 x the explicit viscous limit at 40 across (sound speed lowered so that
+    # the acoustic limit is not the one crossed): explicit diverges within a few steps,
+    # implicit follows the series
+    limit = config["sph"]["time_step"]["viscous"] * (1.1 * WIDTH / 40) ** 2 / 1.0e-6
+    dt = 0.01 / round(0.01 / (3.0 * limit))
+    override = {"time_step": {"mode": "fixed", "fixed": dt, "allow_unstable": True},
+                "equation_of_state": {"sound_speed": 0.02}}
+    with pytest.raises(SimulationDiverged):
+        _startup(config, _channel_scheme(config, implicit_viscosity={"enabled": False},
+                                         **override), end_time=0.02)
+    record = _startup(config, _channel_scheme(
+        config, implicit_viscosity={"enabled": True, "sweeps": sweeps}, **override))
+    assert record["dt"] == pytest.approx(dt) and record["implicit_viscosity"]
+    assert max(record["l2_rel_error"][:2]) < 3e-3
