@@ -3,7 +3,10 @@
 Run ``python -m porescale.benchmark --config config/config.yaml`` (add ``--json FILE`` to store
 the numbers). JIT compilation is timed separately (first warm-up call) and excluded from the
 run times; each case runs a fixed number of steps of the Poiseuille channel with the study
-scheme, after one untimed run of the same case to settle caches.
+scheme, after one untimed run of the same case to settle caches. The viscous term is
+explicit (``config.with_explicit_viscosity``): the reading is the study's machine-speed
+reference, comparable across versions; the implicit step's cost is in docs/decisions.md
+(D48).
 """
 
 import argparse
@@ -70,7 +73,8 @@ def main(argv=None):
     out = run_benchmark(args.resolutions or bench.get("resolutions", [40, 80]),
                         args.threads or bench.get("threads", [numba.config.NUMBA_NUM_THREADS]),
                         args.steps, cfg["validation"]["width"], cfg["fluid"],
-                        study_config.scheme(cfg, cfg["study_scheme"], "channel"),
+                        study_config.with_explicit_viscosity(
+                            study_config.scheme(cfg, cfg["study_scheme"], "channel")),
                         cfg["validation"]["poiseuille"]["body_force"])
     if args.json:
         io.write_json(args.json, out)

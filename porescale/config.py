@@ -323,6 +323,14 @@ def scheme(config, name, scene="cell"):
     return merged
 
 
+def with_explicit_viscosity(sph):
+    """An ``sph`` section with the viscous term always explicit (``implicit_viscosity``
+    off): what the speed benchmark times, so that its steps/s stay comparable from one
+    version to the next, and what the stability study's viscous check runs, since the
+    scenes that run explicitly rely on the bound it measures."""
+    return deep_merge(sph, {"implicit_viscosity": {"enabled": False}})
+
+
 def scheme_differences(config, name, scene="cell"):
     """{dotted key: value} of what scheme ``name`` (in ``scene``, see :func:`scheme`)
     changes relative to ``sph``."""

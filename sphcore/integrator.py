@@ -243,8 +243,8 @@ def _solid_values(particles, n, fluid, eos, domain, lists, solid_particles, surf
 @njit(cache=True)
 def _implicit_viscosity(total_u, particles, n, lists, mirror_walls, implicit):
     """The implicit viscous correction of the step's velocity (sphcore.viscosity), and the
-    new sum of u_x [m/s]; compiled out (total_u returned) when ``implicit`` is None."""
-    if implicit is None:
+    new sum of u_x [m/s]; total_u when the run takes the explicit step (not active)."""
+    if not implicit.active:
         return total_u
     return implicit_viscous_correction(particles, n, lists, mirror_walls, implicit)
 

@@ -82,7 +82,7 @@ def _fluid_pair_sums(particles, me, thread, scratch, fluid, domain, lists, conti
     """Sums (ax, ay, drho, drift x, drift y) of i over its fluid pairs j > i; j's shares go
     to this thread's slice of ``scratch``, the scatter buffer (passed in: see state.py).
     With implicit viscosity (``implicit``, a :class:`sphcore.viscosity.ImplicitViscosity`,
-    else None) each pair's c_ij = minus its viscous weight [1/s] is stored there."""
+    active) each pair's c_ij = minus its viscous weight [1/s] is stored there."""
     pos, vel, rho = particles.position, particles.velocity_predicted, particles.density_predicted
     prs, nbr = particles.pressure_terms, lists.pairs
     ax = ay = rate = sx = sy = 0.0
@@ -94,7 +94,7 @@ def _fluid_pair_sums(particles, me, thread, scratch, fluid, domain, lists, conti
         vij = me.v - vel[j, 1]
         fx, fy, w, gx, gy, _, _, visc = pair_momentum(me, particles, j, dx, dy, uij, vij, fluid,
                                                       stress)
-        if implicit is not None:
+        if implicit.active:
             implicit.pair_coefficient[me.index, k] = -visc
         ax += fx
         ay += fy
@@ -146,7 +146,7 @@ def _side_pair_sums(particles, me, fluid, domain, lists, continuity, stress, xsp
         vij = me.v - vj
         fx, fy, w, gx, gy, r, inv_r, visc = pair_momentum(me, particles, j, dx, dy, uij, vij,
                                                           fluid, stress)
-        if implicit is not None:
+        if implicit.active:
             implicit.side_coefficient[i, k] = -visc
         fluid_j = j < n_fluid          # a mirror image of a fluid particle
         ax += fx
@@ -198,7 +198,7 @@ def fluid_rates(particles, fluid, domain, lists, continuity, stress, xsph_eps, r
     drift [m/s] (XSPH and transport velocity) of the fluid particles, from the predicted
     state. The optional terms (fields of :class:`sphcore.state.Terms`) are None when off:
     continuity, artificial stress, XSPH eps, wall repulsion, transport coefficient
-    (p_b dt_a / 2 [Pa s]) and mirror walls; with implicit viscosity (``implicit`` not None)
+    (p_b dt_a / 2 [Pa s]) and mirror walls; with implicit viscosity (``implicit`` active)
     the pairs' viscous coefficients are stored for its solve.
 
     First pass: every fluid particle's pair sums, its own and its partners' shares, into

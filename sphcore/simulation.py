@@ -299,7 +299,7 @@ def scheme_terms(scene, scheme, acoustic_time_step, sound_speed, p0):
         mirror_walls=walls if (scene.wall_bottom or scene.wall_top) else None,
         solid_particles=True if scene.n_solid > 0 else None,
         surface_no_slip=surface_no_slip(scene, scheme),
-        implicit_viscosity=None)
+        implicit_viscosity=None)    # set by the Solver, which knows the lists' width
 
 
 def surface_no_slip(scene, scheme):
@@ -372,10 +372,9 @@ class Solver:
                              bool(scene.wall_top))
         self.terms = scheme_terms(scene, scheme, self.dt_limits["cfl"], self.sound_speed, p0)
         self.implicit_viscosity = implicit_viscosity_used(scheme, self.dt, self.dt_limits)
-        if self.implicit_viscosity:
-            self.terms = self.terms._replace(implicit_viscosity=viscosity.allocate(
-                scheme.implicit_viscosity_sweeps, self.dt, scene.n_fluid, self.n_total,
-                self.lists.pairs.shape[1]))
+        self.terms = self.terms._replace(implicit_viscosity=viscosity.allocate(
+            self.implicit_viscosity, scheme.implicit_viscosity_sweeps, self.dt,
+            scene.n_fluid, self.n_total, self.lists.pairs.shape[1]))
         self.guard = Guard(int(scheme.guard_check_every),
                            float(scheme.guard_max_density_deviation),
                            float(scheme.guard_max_mach * self.sound_speed),

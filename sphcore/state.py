@@ -127,7 +127,7 @@ class Terms(NamedTuple):
     mirror_walls: object             # MirrorWalls, or None in a scene without walls
     solid_particles: object          # True in a scene with solid particles, else None
     surface_no_slip: object          # SurfaceNoSlip, or None (Adami's no-slip, or no solid)
-    implicit_viscosity: object       # viscosity.ImplicitViscosity, or None (explicit)
+    implicit_viscosity: object       # viscosity.ImplicitViscosity (active or not)
 
 
 class NeighbourLists(NamedTuple):

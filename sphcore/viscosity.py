@@ -27,8 +27,14 @@ from .neighbours import IMAGE_REAL
 
 
 class ImplicitViscosity(NamedTuple):
-    """Parameters and work arrays of the implicit viscous solve (SI units)."""
+    """Parameters and work arrays of the implicit viscous solve (SI units).
 
+    Every run has one, ``active`` or not (explicit viscosity: the scheme does not take
+    the term implicitly, or another limit than the viscous one sets dt). A runtime switch
+    rather than None keeps both in one compiled variant of the pair loops: None would
+    compile the whole rate pass twice per scheme, 20-25 s of JIT each."""
+
+    active: bool                     # this run takes the viscous term implicitly
     sweeps: int                      # Jacobi sweeps per step
     half_dt: float                   # dt / 2 [s]
     pair_coefficient: np.ndarray     # (N, width) c_ij [1/s] of the rows of lists.pairs
@@ -39,19 +45,25 @@ class ImplicitViscosity(NamedTuple):
     right_side: np.ndarray           # (n_fluid, 2) v_T - v* [m/s]
 
 
-def allocate(sweeps, dt, n_fluid, n_total, width):
-    """Zeroed :class:`ImplicitViscosity` for ``sweeps`` Jacobi sweeps at time step dt [s]."""
+def allocate(active, sweeps, dt, n_fluid, n_total, width):
+    """Zeroed :class:`ImplicitViscosity` for ``sweeps`` Jacobi sweeps at time step dt [s];
+    an inactive one holds 1-row arrays that nothing writes."""
+    if not active:
+        n_fluid = n_total = width = 1
     return ImplicitViscosity(
-        sweeps=int(sweeps), half_dt=float(0.5 * dt),
+        active=bool(active), sweeps=int(sweeps), half_dt=float(0.5 * dt),
         pair_coefficient=np.zeros((n_total, width)), side_coefficient=np.zeros((n_fluid, width)),
         diagonal=np.zeros(n_fluid), correction=np.zeros((n_fluid, 2)),
         correction_next=np.zeros((n_fluid, 2)), right_side=np.zeros((n_fluid, 2)))
 
 
 @njit(cache=True, parallel=True, fastmath=PAIR_LOOP_FASTMATH)
-def _sweep(lists, mirror_walls, implicit, current, following, first):
+def _sweep(lists, mirrors, implicit, current, following, first):
     """One Jacobi sweep: ``following`` from ``current`` (both (n_fluid, 2) [m/s]); the
-    ``first`` sweep of a step also sums the diagonal D_i of the step's coefficients."""
+    ``first`` sweep of a step also sums the diagonal D_i of the step's coefficients.
+    ``mirrors``: the side lists hold mirror images (a channel), else solid particles (a
+    flag, not the MirrorWalls-or-None of the rate pass, so that one compiled sweep serves
+    both kinds of scene)."""
     nbr, side, scratch = lists.pairs, lists.side, lists.scatter
     pair_c, side_c, diagonal = (implicit.pair_coefficient, implicit.side_coefficient,
                                 implicit.diagonal)
@@ -74,7 +86,7 @@ def _sweep(lists, mirror_walls, implicit, current, following, first):
             c = side_c[i, k]
             if first:
                 total += c
-            if mirror_walls is not None:
+            if mirrors:
                 # a mirror image's ghost velocity 2 U - u differs by -e from the partner's
                 j = side[i, k]
                 sign = 1.0 if lists.side_image[i, k] == IMAGE_REAL else -1.0
@@ -102,17 +114,19 @@ def _sweep(lists, mirror_walls, implicit, current, following, first):
         following[i, 1] = (rhs[i, 1] + half_dt * sy) * inv
 
 
-@njit(cache=True, parallel=True)
+# the two streaming passes are serial: O(n) and cheap beside a sweep, and each parallel
+# function would add seconds of JIT
+@njit(cache=True)
 def _right_side(particles, n, implicit):
     vel, pred, rhs, e = (particles.velocity, particles.velocity_predicted, implicit.right_side,
                          implicit.correction)
-    for i in prange(n):
+    for i in range(n):
         for c in range(2):
             rhs[i, c] = vel[i, c] - pred[i, c]
             e[i, c] = rhs[i, c]
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True)
 def _apply(particles, n, implicit, correction):
     """v^{n+1} = v* + e, and the step's acceleration made the one at v^{n+1}: a += L e,
     with L e = (e - r) / (dt/2) from the implicit equation. Without it the next step's
@@ -123,7 +137,7 @@ def _apply(particles, n, implicit, correction):
                            particles.acceleration, implicit.right_side)
     inv_half_dt = 1.0 / implicit.half_dt
     total_u = 0.0
-    for i in prange(n):
+    for i in range(n):
         for c in range(2):
             vel[i, c] = pred[i, c] + correction[i, c]
             acc[i, c] += (correction[i, c] - rhs[i, c]) * inv_half_dt
@@ -139,6 +153,6 @@ def implicit_viscous_correction(particles, n, lists, mirror_walls, implicit):
     _right_side(particles, n, implicit)
     current, following = implicit.correction, implicit.correction_next
     for sweep in range(implicit.sweeps):
-        _sweep(lists, mirror_walls, implicit, current, following, sweep == 0)
+        _sweep(lists, mirror_walls is not None, implicit, current, following, sweep == 0)
         current, following = following, current
     return _apply(particles, n, implicit, current)

@@ -22,7 +22,8 @@ rule benchmark_sph_channel:
         bench=config["benchmark"],
         width=VAL["width"],
         fluid=config["fluid"],
-        sph=sph_scheme(STUDY_SCHEME, "channel"),
+        # the explicit viscous step: a machine-speed reading comparable across versions
+        sph=study_config.with_explicit_viscosity(sph_scheme(STUDY_SCHEME, "channel")),
         body_force=VAL["poiseuille"]["body_force"],
         code=sph_code("benchmark.py"),
     script:

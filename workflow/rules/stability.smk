@@ -42,10 +42,7 @@ rule stability_channel_sweep:
         # the viscous check measures the explicit step's viscous bound, which the scenes
         # that run explicitly (those whose step another limit sets) rely on
         sph=lambda w: (
-            study_config.deep_merge(
-                sph_scheme(STUDY_SCHEME, "channel"),
-                {"implicit_viscosity": {"enabled": False}},
-            )
+            study_config.with_explicit_viscosity(sph_scheme(STUDY_SCHEME, "channel"))
             if w.parameter == "viscous_check"
             else sph_scheme(STUDY_SCHEME, "channel")
         ),
