@@ -60,6 +60,8 @@ sph:
     allow_unstable: false        # true: run a fixed dt beyond max_factor anyway [switch]
     cfl: 0.3                     # dt <= cfl h / (c_s + V) [1], (0, 1]
     viscous: 0.15                # dt <= viscous h^2 / nu [1], (0, 1]
+    viscous_implicit: 0.5        # in its place with implicit_viscosity: the bound of the
+                                 # solve's Jacobi sweeps [1], (0, 2]; see D48
     force: 0.25                  # dt <= force sqrt(h / |b|) [1], (0, 1]
   guard:                         # divergence guard; see D19
     check_every: 10              # steps between checks [steps], >= 1

@@ -70,8 +70,9 @@ def stability_numbers(smoothing_length, dt, sound_speed, velocity_scale, length_
 def scene_numbers(scene, scheme, sample_interval):
     """:func:`stability_numbers` of ``scene`` run with ``scheme`` (the time step and sound
     speed the solver would choose, or the fixed ones). Without the Fourier number where
-    the run takes the viscous term implicitly (``implicit_viscosity_used``): that step is
-    stable at any Fourier number, so it bounds nothing."""
+    the run takes the viscous term implicitly (``implicit_viscosity_used``): the explicit
+    step's stable region says nothing about that step, whose bound is the time-step
+    criterion ``time_step.viscous_implicit`` (docs/decisions.md, D48)."""
     c = choose_sound_speed(scene, scheme)
     dt, limits = choose_time_step(scene, scheme, c, sample_interval)
     numbers = stability_numbers(scheme.smoothing_length_ratio * scene.spacing, dt, c,

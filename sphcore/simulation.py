@@ -120,6 +120,7 @@ class Scheme:
     time_step_allow_unstable: bool
     time_step_cfl: float
     time_step_viscous: float
+    time_step_viscous_implicit: float
     time_step_force: float
     guard_check_every: int                  # [steps]
     guard_max_density_deviation: float
@@ -236,9 +237,11 @@ def choose_time_step(scene, scheme, sound_speed, sample_interval):
     h = scheme.smoothing_length_ratio * scene.spacing
     limits = time_step_limits(h, sound_speed, scene.velocity_scale, scheme.viscosity,
                               math.hypot(*scene.body_force), scheme.time_step_cfl,
-                              scheme.time_step_viscous, scheme.time_step_force)
-    # the limits the time step must keep: with implicit viscosity (stable at any dt,
-    # sphcore.viscosity) the viscous one does not bind
+                              scheme.time_step_viscous, scheme.time_step_force,
+                              scheme.time_step_viscous_implicit
+                              if scheme.implicit_viscosity else None)
+    # the limits the time step must keep: with implicit viscosity its own bound
+    # (sphcore.viscosity) stands in for the explicit viscous one
     binding = {k: v for k, v in limits.items()
                if not (scheme.implicit_viscosity and k == "viscous")}
     if scheme.time_step_mode == "fixed":
@@ -374,7 +377,7 @@ class Solver:
         self.implicit_viscosity = implicit_viscosity_used(scheme, self.dt, self.dt_limits)
         self.terms = self.terms._replace(implicit_viscosity=viscosity.allocate(
             self.implicit_viscosity, scheme.implicit_viscosity_sweeps, self.dt,
-            scene.n_fluid, self.n_total, self.lists.pairs.shape[1]))
+            scene.n_fluid, self.lists.pairs.shape[1]))
         self.guard = Guard(int(scheme.guard_check_every),
                            float(scheme.guard_max_density_deviation),
                            float(scheme.guard_max_mach * self.sound_speed),
@@ -437,8 +440,9 @@ class Solver:
         binding = (min(limits, key=limits.get) if self.scheme.time_step_mode == "auto"
                    else "fixed")
         if self.implicit_viscosity:
-            binding = (f"{'fixed' if self.scheme.time_step_mode == 'fixed' else 'cfl'}; "
-                       f"viscous term implicit")
+            shown = {k: v for k, v in limits.items() if k != "viscous"}
+            binding = (f"{'fixed' if self.scheme.time_step_mode == 'fixed' else min(shown, key=shown.get)}"
+                       f"; viscous term implicit")
         log.info("%s: %d particles, dt = %.4g s (%s-limited; limits %s), c_s = %.4g m/s, "
                  "stop = %s", self.scene.name, self.scene.n_fluid, self.dt, binding,
                  ", ".join(f"{k} {v:.3g}" for k, v in limits.items()), self.sound_speed,

@@ -20,12 +20,16 @@ def morris_sound_speed(velocity_scale, length_scale, viscosity, body_force, dens
 
 
 def time_step_limits(smoothing_length, sound_speed, velocity_scale, viscosity, body_force,
-                     cfl, viscous, force):
-    """Each stable time-step bound [s] by name; the step to use is their minimum."""
+                     cfl, viscous, force, viscous_implicit=None):
+    """Each stable time-step bound [s] by name; the step to use is their minimum, with
+    "viscous_implicit" (given a factor: the implicit viscous step's bound) in place of
+    "viscous" where the viscous term is taken implicitly."""
     limits = {
         "cfl": cfl * smoothing_length / (sound_speed + velocity_scale),
         "viscous": viscous * smoothing_length**2 / viscosity,
     }
+    if viscous_implicit is not None:
+        limits["viscous_implicit"] = viscous_implicit * smoothing_length**2 / viscosity
     if body_force != 0.0:
         limits["force"] = force * math.sqrt(smoothing_length / abs(body_force))
     return limits

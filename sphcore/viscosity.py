@@ -10,11 +10,13 @@ instead gives v^{n+1} = v_T + dt/2 L (v^{n+1} - v*), L the Morris operator
     (1 + dt/2 D_i) e_i - dt/2 sum_j c_ij s_j e_j = (v_T - v*)_i,     D_i = sum_j c_ij,
 with s_j = 1 for a fluid partner, -1 for a mirror image across a wall (its ghost velocity
 2 U - u is minus the partner's in the difference e), and e_j = 0 for a solid particle
-(its boundary value is lagged). On v' = -lambda v this step multiplies v by
-(2 - z) / (2 + z), z = lambda dt: the Crank-Nicolson factor, stable for every dt, so the
-viscous time-step limit no longer binds. The system is diagonally dominant
-(|off-diagonal| = dt/2 D_i against 1 + dt/2 D_i), so Jacobi sweeps from e = v_T - v*
-converge at the rate (dt/2 D) / (1 + dt/2 D) per sweep.
+(its boundary value is lagged). Solved exactly, on v' = -lambda v this step multiplies v by
+(2 - z) / (2 + z), z = lambda dt: the Crank-Nicolson factor, stable for every dt. The
+system is diagonally dominant (|off-diagonal| = dt/2 D_i against 1 + dt/2 D_i), so Jacobi
+sweeps from e = v_T - v* converge at the rate (dt/2 D) / (1 + dt/2 D) per sweep; with a
+fixed number of sweeps the step is stable only up to a Fourier number nu dt / h^2 of
+about 0.7 for the stiffest modes (one sweep, D48), hence the time-step criterion
+``time_step.viscous_implicit`` in place of the explicit ``viscous`` one.
 """
 
 from typing import NamedTuple
@@ -23,7 +25,6 @@ import numpy as np
 from numba import get_thread_id, njit, prange
 
 from .kernel import PAIR_LOOP_FASTMATH
-from .neighbours import IMAGE_REAL
 
 
 class ImplicitViscosity(NamedTuple):
@@ -37,7 +38,7 @@ class ImplicitViscosity(NamedTuple):
     active: bool                     # this run takes the viscous term implicitly
     sweeps: int                      # Jacobi sweeps per step
     half_dt: float                   # dt / 2 [s]
-    pair_coefficient: np.ndarray     # (N, width) c_ij [1/s] of the rows of lists.pairs
+    pair_coefficient: np.ndarray     # (n_fluid, width) c_ij [1/s] of the fluid rows of lists.pairs
     side_coefficient: np.ndarray     # (n_fluid, width) c_ij [1/s] of lists.side
     diagonal: np.ndarray             # (n_fluid,) D_i = sum_j c_ij [1/s]
     correction: np.ndarray           # (n_fluid, 2) e [m/s], the current iterate
@@ -45,25 +46,26 @@ class ImplicitViscosity(NamedTuple):
     right_side: np.ndarray           # (n_fluid, 2) v_T - v* [m/s]
 
 
-def allocate(active, sweeps, dt, n_fluid, n_total, width):
-    """Zeroed :class:`ImplicitViscosity` for ``sweeps`` Jacobi sweeps at time step dt [s];
-    an inactive one holds 1-row arrays that nothing writes."""
+def allocate(active, sweeps, dt, n_fluid, width):
+    """Zeroed :class:`ImplicitViscosity` for ``sweeps`` Jacobi sweeps at time step dt [s]
+    for n_fluid fluid particles and lists of ``width``; an inactive one holds 1-row arrays
+    that nothing writes."""
     if not active:
-        n_fluid = n_total = width = 1
+        n_fluid = width = 1
     return ImplicitViscosity(
         active=bool(active), sweeps=int(sweeps), half_dt=float(0.5 * dt),
-        pair_coefficient=np.zeros((n_total, width)), side_coefficient=np.zeros((n_fluid, width)),
+        pair_coefficient=np.zeros((n_fluid, width)), side_coefficient=np.zeros((n_fluid, width)),
         diagonal=np.zeros(n_fluid), correction=np.zeros((n_fluid, 2)),
         correction_next=np.zeros((n_fluid, 2)), right_side=np.zeros((n_fluid, 2)))
 
 
 @njit(cache=True, parallel=True, fastmath=PAIR_LOOP_FASTMATH)
-def _sweep(lists, mirrors, implicit, current, following, first):
+def _sweep(lists, implicit, current, following, first):
     """One Jacobi sweep: ``following`` from ``current`` (both (n_fluid, 2) [m/s]); the
-    ``first`` sweep of a step also sums the diagonal D_i of the step's coefficients.
-    ``mirrors``: the side lists hold mirror images (a channel), else solid particles (a
-    flag, not the MirrorWalls-or-None of the rate pass, so that one compiled sweep serves
-    both kinds of scene)."""
+    ``first`` sweep of a step also sums the diagonal D_i of the step's coefficients. A
+    side-list entry below n_fluid is a mirror image of a fluid particle (a channel), one
+    above it a solid particle (a porous cell): told apart by index, so one compiled sweep
+    serves both kinds of scene."""
     nbr, side, scratch = lists.pairs, lists.side, lists.scatter
     pair_c, side_c, diagonal = (implicit.pair_coefficient, implicit.side_coefficient,
                                 implicit.diagonal)
@@ -86,12 +88,11 @@ def _sweep(lists, mirrors, implicit, current, following, first):
             c = side_c[i, k]
             if first:
                 total += c
-            if mirrors:
-                # a mirror image's ghost velocity 2 U - u differs by -e from the partner's
-                j = side[i, k]
-                sign = 1.0 if lists.side_image[i, k] == IMAGE_REAL else -1.0
-                sx += sign * c * current[j, 0]
-                sy += sign * c * current[j, 1]
+            j = side[i, k]
+            if j < n_fluid:
+                # a mirror image: its ghost velocity 2 U - u differs by -e from the partner's
+                sx -= c * current[j, 0]
+                sy -= c * current[j, 1]
             # a solid particle's boundary value is lagged: e_j = 0
         scratch[thread, i, 0] += sx
         scratch[thread, i, 1] += sy
@@ -146,13 +147,13 @@ def _apply(particles, n, implicit, correction):
 
 
 @njit(cache=True)
-def implicit_viscous_correction(particles, n, lists, mirror_walls, implicit):
+def implicit_viscous_correction(particles, n, lists, implicit):
     """Replace the n fluid particles' explicit trapezoidal velocity by the implicit one
     (module docstring), after ``implicit.sweeps`` Jacobi sweeps with the coefficients that
     the step's rate pass stored (``rates.fluid_rates``); return the sum of u_x [m/s]."""
     _right_side(particles, n, implicit)
     current, following = implicit.correction, implicit.correction_next
     for sweep in range(implicit.sweeps):
-        _sweep(lists, mirror_walls is not None, implicit, current, following, sweep == 0)
+        _sweep(lists, implicit, current, following, sweep == 0)
         current, following = following, current
     return _apply(particles, n, implicit, current)

@@ -62,3 +62,17 @@ def test_implicit_step_is_stable_where_the_explicit_one_diverges(config, sweeps)
         config, implicit_viscosity={"enabled": True, "sweeps": sweeps}, **override))
     assert record["dt"] == pytest.approx(dt) and record["implicit_viscosity"]
     assert max(record["l2_rel_error"][:2]) < 3e-3
+
+
+def test_the_implicit_step_keeps_its_own_fourier_bound(config):
+    # Couette at 80 across: acoustic limit 1.5e-4 s, explicit viscous 2.8e-5 s; the implicit
+    # step's bound viscous_implicit h^2 / nu (9.5e-5 s) sets dt
+    from sphcore.scenes import couette_channel
+    from sphcore.simulation import Scheme, choose_sound_speed, choose_time_step
+
+    scheme = Scheme.from_config(config["fluid"], _channel_scheme(config))
+    scene = couette_channel(80, WIDTH, config["validation"]["couette"]["wall_velocity"])
+    dt, limits = choose_time_step(scene, scheme, choose_sound_speed(scene, scheme), 0.01)
+    h = scheme.smoothing_length_ratio * scene.spacing
+    assert limits["viscous"] < dt <= scheme.time_step_viscous_implicit * h * h / 1.0e-6
+    assert dt < limits["cfl"]
