@@ -607,15 +607,23 @@ def region_section(summary):
     rows = [[label] + [bound(k, which) for k in numbers] + ["", ""]
             for label, which in (("stable up to", "stable_up_to"),
                                  ("unstable from", "unstable_from"))]
+    def cell(d, k):
+        if k not in d["numbers"]:
+            # the viscous term implicit: its bound is the time-step criterion, not the region
+            return "implicit"
+        if k in d["margins"]:
+            return f"{num(d['numbers'][k], 3)} (x{d['margins'][k]:.2f})"
+        return num(d["numbers"][k], 3)
+
     for d in region["defaults"]:
-        rows.append([html.escape(d["scene"])]
-                    + [f"{num(d['numbers'][k], 3)} (x{d['margins'][k]:.2f})"
-                       if k in d["margins"] else num(d["numbers"][k], 3) for k in numbers]
+        rows.append([html.escape(d["scene"])] + [cell(d, k) for k in numbers]
                     + ["automatic" if d["automatic"] else "fixed",
                        "yes" if d["margin_met"] else "<b>no</b>"])
     return (
         "<p>The region measured by the time-step and sound-speed sweeps. Below: every default "
-        "scene of the study, with its margin (stable-up-to over its value) in brackets; "
+        "scene of the study, with its margin (stable-up-to over its value) in brackets "
+        "(\"implicit\": the scene takes the viscous term implicitly, whose bound is "
+        "sph.time_step.viscous_implicit, not this region); "
         f"required: x{region['required_margin']:g} for the automatic time step and sound "
         "speed.</p>"
         + table(["", *numbers, "time step", "margin met"], rows,

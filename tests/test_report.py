@@ -326,3 +326,14 @@ def test_stored_test_yaml_summary_follows_the_contract(stored):
     config/test.yaml run wrote (tests/data), so a change of the contract's checks or of the
     stored file is caught without the four-minute run."""
     assert_summary_contract(stored)
+
+
+def test_region_table_marks_a_scene_with_implicit_viscosity(stored):
+    # a scene whose viscous term is implicit has no Fourier number (its bound is
+    # sph.time_step.viscous_implicit): the table says so instead of failing
+    summary = copy.deepcopy(stored)
+    scene = summary["stability_region"]["defaults"][0]
+    scene["numbers"].pop("fourier", None)
+    scene["margins"].pop("fourier", None)
+    table = report.region_section(summary)
+    assert "implicit" in table and html.escape(scene["scene"]) in table
