@@ -240,10 +240,7 @@ def choose_time_step(scene, scheme, sound_speed, sample_interval):
                               scheme.time_step_viscous, scheme.time_step_force,
                               scheme.time_step_viscous_implicit
                               if scheme.implicit_viscosity else None)
-    # the limits the time step must keep: with implicit viscosity its own bound
-    # (sphcore.viscosity) stands in for the explicit viscous one
-    binding = {k: v for k, v in limits.items()
-               if not (scheme.implicit_viscosity and k == "viscous")}
+    binding = binding_limits(scheme, limits)
     if scheme.time_step_mode == "fixed":
         dt = scheme.time_step_fixed
         ratio = sample_interval / dt
@@ -266,6 +263,13 @@ def choose_time_step(scene, scheme, sound_speed, sample_interval):
     return sample_interval / n, limits
 
 
+def binding_limits(scheme, limits):
+    """The limits [s] the time step must keep: with implicit viscosity its own bound
+    (``viscous_implicit``, sphcore.viscosity) stands in for the explicit viscous one."""
+    return {k: v for k, v in limits.items()
+            if not (scheme.implicit_viscosity and k == "viscous")}
+
+
 def implicit_viscosity_used(scheme, dt, limits):
     """Whether a run at time step dt [s] with these limits takes the viscous term
     implicitly: the scheme allows it and dt is above the explicit viscous limit. Below it
@@ -274,9 +278,10 @@ def implicit_viscosity_used(scheme, dt, limits):
     return bool(scheme.implicit_viscosity) and dt > limits["viscous"]
 
 
-def scheme_terms(scene, scheme, acoustic_time_step, sound_speed, p0):
+def scheme_terms(scene, scheme, acoustic_time_step, sound_speed, p0, implicit):
     """The :class:`Terms` of a scheme on a scene: each optional term's parameters, None
-    where it is off (Numba then compiles the pair loops without it).
+    where it is off (Numba then compiles the pair loops without it); ``implicit`` is the
+    run's :class:`sphcore.viscosity.ImplicitViscosity`, active or not.
 
     The transport velocity's coefficient is (dt_a / 2) p_b with dt_a [s] the acoustic
     time-step limit cfl h / (c_s + V), not the step the run takes: so its strength, and
@@ -302,7 +307,7 @@ def scheme_terms(scene, scheme, acoustic_time_step, sound_speed, p0):
         mirror_walls=walls if (scene.wall_bottom or scene.wall_top) else None,
         solid_particles=True if scene.n_solid > 0 else None,
         surface_no_slip=surface_no_slip(scene, scheme),
-        implicit_viscosity=None)    # set by the Solver, which knows the lists' width
+        implicit_viscosity=implicit)
 
 
 def surface_no_slip(scene, scheme):
@@ -373,17 +378,22 @@ class Solver:
         self.domain = Domain(float(scene.lx), float(scene.ly), bool(scene.periodic_x),
                              bool(scene.periodic_y), bool(scene.wall_bottom),
                              bool(scene.wall_top))
-        self.terms = scheme_terms(scene, scheme, self.dt_limits["cfl"], self.sound_speed, p0)
-        self.implicit_viscosity = implicit_viscosity_used(scheme, self.dt, self.dt_limits)
-        self.terms = self.terms._replace(implicit_viscosity=viscosity.allocate(
-            self.implicit_viscosity, scheme.implicit_viscosity_sweeps, self.dt,
-            scene.n_fluid, self.lists.pairs.shape[1]))
+        implicit = viscosity.allocate(
+            implicit_viscosity_used(scheme, self.dt, self.dt_limits),
+            scheme.implicit_viscosity_sweeps, self.dt, scene.n_fluid, self.lists.pairs.shape[1])
+        self.terms = scheme_terms(scene, scheme, self.dt_limits["cfl"], self.sound_speed, p0,
+                                  implicit)
         self.guard = Guard(int(scheme.guard_check_every),
                            float(scheme.guard_max_density_deviation),
                            float(scheme.guard_max_mach * self.sound_speed),
                            np.ascontiguousarray(scene.solid_raster, dtype=np.bool_),
                            float(scene.raster_spacing))
         self._validate_output_times()
+
+    @property
+    def implicit_viscosity(self):
+        """Whether this run takes the viscous term implicitly (sphcore.viscosity)."""
+        return self.terms.implicit_viscosity.active
 
     def _validate_output_times(self):
         dt_s = self.control.sample_interval
@@ -437,12 +447,11 @@ class Solver:
 
     def _log_start(self):
         limits = self.dt_limits
-        binding = (min(limits, key=limits.get) if self.scheme.time_step_mode == "auto"
+        kept = binding_limits(self.scheme, limits)
+        binding = (min(kept, key=kept.get) if self.scheme.time_step_mode == "auto"
                    else "fixed")
         if self.implicit_viscosity:
-            shown = {k: v for k, v in limits.items() if k != "viscous"}
-            binding = (f"{'fixed' if self.scheme.time_step_mode == 'fixed' else min(shown, key=shown.get)}"
-                       f"; viscous term implicit")
+            binding += "; viscous term implicit"
         log.info("%s: %d particles, dt = %.4g s (%s-limited; limits %s), c_s = %.4g m/s, "
                  "stop = %s", self.scene.name, self.scene.n_fluid, self.dt, binding,
                  ", ".join(f"{k} {v:.3g}" for k, v in limits.items()), self.sound_speed,
