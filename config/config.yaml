@@ -36,9 +36,13 @@ sph:
   implicit_viscosity:            # the viscous term at the new velocity (Crank-Nicolson)
     enabled: false               # [switch]; on, the viscous time-step limit does not apply
     sweeps: 1                    # Jacobi sweeps of its solve per step [sweeps], 1-50
+    min_step_ratio: 1.3          # taken only where its dt is at least this x the explicit dt
+                                 # (an implicit step costs 1.2-1.3 explicit ones) [1], >= 1
   transport_velocity:            # Adami et al. (2013) particle transport (paper: none); D12
     enabled: false               # [switch]
     background_pressure: 1.0     # p_b [units of rho0 c_s^2], (0, 100]; moves particles only
+    courant: 0.3                 # C of the drift coefficient (dt_a / 2) p_b, dt_a = C h / (c_s + V)
+                                 # [1], (0, 1]: a model constant, apart from time_step.cfl
   wall_repulsion:                # Lennard-Jones repulsion from walls and solid particles
     enabled: true                # [switch]
     strength: 1.0                # D [units of the scene's velocity scale squared], >= 0
@@ -58,7 +62,7 @@ sph:
     max_factor: 2.0              # a fixed dt above this x the automatic one is refused
                                  # [1], >= 1
     allow_unstable: false        # true: run a fixed dt beyond max_factor anyway [switch]
-    cfl: 0.3                     # dt <= cfl h / (c_s + V) [1], (0, 1]
+    cfl: 0.5                     # dt <= cfl h / (c_s + V) [1], (0, 1]; see D49
     viscous: 0.15                # dt <= viscous h^2 / nu [1], (0, 1]
     viscous_implicit: 0.5        # in its place with implicit_viscosity: the bound of the
                                  # solve's Jacobi sweeps [1], (0, 2]; see D48
@@ -129,6 +133,12 @@ benchmark:
   steps: 2000                    # steps of each timed run [steps], >= 10
   paper_steps: 6000              # steps of the paper's own settings run (paper scheme, fixed
                                  # dt) [steps], >= 1
+  # a previous study's results/benchmark/runtime_vs_error.csv, drawn in grey beside this
+  # study's SPH points in the run-time-against-error figure: table [-], a path from the
+  # project root ("" for none); label [-], what that study was, in the legend
+  previous_study:
+    table: workflow/report/previous_study/runtime_vs_error.csv
+    label: "code of 6698506, before implicit viscosity (1,561 steps/s at 40 x 40)"
   # `snakemake benchmark_peers` (not in the default run): PySPH's Poiseuille example (TVF)
   # on the same channel, installed from PyPI into its own environment (.peers/); see D41
   peers:
@@ -225,7 +235,7 @@ stability:
   required_margin: 1.5
   # the stable region the last full study measured, in those numbers [1], > 0 each
   # (force_number may be added); rule stability_region records whether it still holds
-  measured_region: {courant: 0.592, fourier: 0.2397, compressibility: 0.0327}
+  measured_region: {courant: 1.193, fourier: 0.2397, compressibility: 0.0327}
   sweeps:                        # the values each channel sweep runs
     time_step_factor: [0.25, 0.5, 1.0, 1.6, 2.0, 2.5, 3.0]   # x the automatic dt [1], > 0
     mach: [0.01, 0.03, 0.1, 0.2, 0.3, 0.5]   # V / c_s, V the peak velocity [1], (0, 1]

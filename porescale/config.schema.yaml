@@ -78,8 +78,18 @@ properties:
     description: "speed of the SPH solver on the Poiseuille channel"
     type: object
     additionalProperties: false
-    required: [resolutions, threads, steps, paper_steps]
+    required: [resolutions, threads, steps, paper_steps, previous_study]
     properties:
+      previous_study:
+        description: "a previous study's run-time-against-error table, drawn beside this study's SPH points"
+        type: object
+        additionalProperties: false
+        required: [table, label]
+        properties:
+          table: {type: string, default: "workflow/report/previous_study/runtime_vs_error.csv", unit: "-",
+                  description: "path, from the project root, of that study's results/benchmark/runtime_vs_error.csv; empty for none"}
+          label: {type: string, default: "code of 6698506, before implicit viscosity (1,561 steps/s at 40 x 40)", unit: "-",
+                  description: "what that study was (its code version and speed-benchmark reading), in the legend"}
       steps: {type: integer, minimum: 10, default: 2000, unit: "steps",
               description: "fixed number of steps of each timed run"}
       paper_steps: {type: integer, minimum: 1, default: 6000, unit: "steps",
@@ -339,7 +349,7 @@ properties:
         additionalProperties: false
         required: [courant, fourier, compressibility]
         properties:
-          courant: {$ref: "#/$defs/positive", default: 0.592, unit: "1",
+          courant: {$ref: "#/$defs/positive", default: 1.193, unit: "1",
                     description: "Courant number (c_s + V) dt / h up to which the scheme was measured stable"}
           fourier: {$ref: "#/$defs/positive", default: 0.2397, unit: "1",
                     description: "Fourier number nu dt / h^2 up to which the scheme was measured stable"}

@@ -96,3 +96,35 @@ def random_medium_figure(cell, info, cell_size, resolution):
                  f"porosity {cell.porosity:.3f}\n(grey: the {resolution} x {resolution} SPH "
                  f"lattice's solid points)", fontsize=9)
     return fig
+
+
+PREVIOUS_STUDY_COLUMNS = ("case", "method", "label", "error", "wall_s", "settings")
+
+
+def previous_study_points(path, cases):
+    """The SPH rows of a previous study's run-time-against-error table (the CSV that
+    workflow/scripts/runtime_vs_error.py writes) for the given cases; a table without its
+    columns is refused, naming them."""
+    import pandas as pd
+
+    table = pd.read_csv(path)
+    missing = [c for c in PREVIOUS_STUDY_COLUMNS if c not in table.columns]
+    if missing:
+        raise ValueError(f"benchmark.previous_study.table = {path!r} is not allowed: it lacks "
+                         f"the columns {missing}; allowed: a results/benchmark/"
+                         f"runtime_vs_error.csv of this workflow")
+    return table[(table["method"] == "sph") & table["case"].isin(cases)]
+
+
+def draw_previous_study(ax, points, label):
+    """A previous study's SPH points [s, 1] in grey, one dotted line per settings group,
+    with their labels, beside the current ones on ``ax``."""
+    first = True
+    for _, group in points.groupby("settings", sort=False):
+        style = ":" if len(group) > 1 else ""
+        ax.loglog(group["wall_s"], group["error"], "o" + style, color="0.6", mfc="none",
+                  label=f"SPH, {label}" if first else None)
+        first = False
+        for _, row in group.iterrows():
+            ax.annotate(row["label"], (row["wall_s"], row["error"]), fontsize=5, color="0.5",
+                        xytext=(3, -7), textcoords="offset points")

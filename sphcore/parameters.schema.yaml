@@ -75,6 +75,8 @@ $defs:
                     description: "the viscous term at the new velocity (Crank-Nicolson, Jacobi sweeps): lifts the viscous time-step limit"}
           sweeps: {type: integer, minimum: 1, maximum: 50, default: 1, unit: sweeps,
                    description: "Jacobi sweeps of the implicit viscous solve per step"}
+          min_step_ratio: {type: number, minimum: 1, maximum: 100, default: 1.3, unit: "1",
+                           description: "taken only where its time step is at least this many times the explicit one (an implicit step costs 1.2-1.3 explicit ones)"}
       transport_velocity:
         type: object
         additionalProperties: false
@@ -83,6 +85,8 @@ $defs:
                     description: "Adami et al. (2013) transport velocity: a background pressure that moves the particles only"}
           background_pressure: {type: number, exclusiveMinimum: 0, maximum: 100, default: 1.0,
                                 unit: "rho0 c_s^2", description: "background pressure p_b of the transport velocity"}
+          courant: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.3, unit: "1",
+                    description: "Courant number C of the drift's time scale dt_a = C h / (c_s + V) in its coefficient (dt_a / 2) p_b: a model constant, apart from the time step's cfl"}
       wall_repulsion:
         type: object
         additionalProperties: false
@@ -119,7 +123,7 @@ $defs:
                        description: "a fixed time step above this times the automatic one is refused"}
           allow_unstable: {type: boolean, default: false, unit: "-",
                            description: "run a fixed time step beyond max_factor anyway"}
-          cfl: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.3, unit: "1",
+          cfl: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.5, unit: "1",
                 description: "acoustic criterion dt <= cfl h / (c_s + V)"}
           viscous: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.15, unit: "1",
                     description: "viscous criterion dt <= viscous h^2 / nu"}
@@ -149,8 +153,8 @@ $defs:
                                          background_pressure]}
           artificial_stress: {required: [enabled, eps1, eps2, exponent]}
           xsph: {required: [enabled, eps]}
-          implicit_viscosity: {required: [enabled, sweeps]}
-          transport_velocity: {required: [enabled, background_pressure]}
+          implicit_viscosity: {required: [enabled, sweeps, min_step_ratio]}
+          transport_velocity: {required: [enabled, background_pressure, courant]}
           wall_repulsion: {required: [enabled, strength, cutoff_ratio, p1, p2]}
           no_slip: {required: [mode, max_ratio, min_distance]}
           time_step: {required: [mode, fixed, max_factor, allow_unstable, cfl, viscous,

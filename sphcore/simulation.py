@@ -104,8 +104,10 @@ class Scheme:
     xsph_eps: float
     implicit_viscosity: bool
     implicit_viscosity_sweeps: int
+    implicit_viscosity_min_step_ratio: float
     transport_velocity: bool
     transport_velocity_background_pressure: float  # [rho0 c_s^2]
+    transport_velocity_courant: float
     wall_repulsion: bool
     wall_repulsion_strength: float          # [V^2]
     wall_repulsion_cutoff_ratio: float      # r0 / dx
@@ -259,8 +261,18 @@ def choose_time_step(scene, scheme, sound_speed, sample_interval):
             log.warning("fixed time step %.4g s is above the Morris limit %.4g s (%s)", dt,
                         auto, min(binding, key=binding.get))
         return dt, limits
-    n = math.ceil(sample_interval / min(binding.values()) - 1e-9)
-    return sample_interval / n, limits
+    dt = _dividing_step(sample_interval, min(binding.values()))
+    if scheme.implicit_viscosity:
+        explicit = _dividing_step(sample_interval, min(v for k, v in limits.items()
+                                                       if k != "viscous_implicit"))
+        if dt < scheme.implicit_viscosity_min_step_ratio * explicit:
+            return explicit, limits    # the implicit step would not pay for its cost
+    return dt, limits
+
+
+def _dividing_step(sample_interval, limit):
+    """The largest step [s] at most ``limit`` [s] that divides the sample interval."""
+    return sample_interval / math.ceil(sample_interval / limit - 1e-9)
 
 
 def binding_limits(scheme, limits):
@@ -273,19 +285,21 @@ def binding_limits(scheme, limits):
 def implicit_viscosity_used(scheme, dt, limits):
     """Whether a run at time step dt [s] with these limits takes the viscous term
     implicitly: the scheme allows it and dt is above the explicit viscous limit. Below it
-    the explicit step is stable and cheaper (the implicit one costs about 30% more per
-    step), so a scene whose step another limit sets runs explicitly."""
+    the explicit step is stable and cheaper, so a scene whose step another limit sets, or
+    whose implicit step would be less than ``implicit_viscosity.min_step_ratio`` times the
+    explicit one (:func:`choose_time_step`), runs explicitly."""
     return bool(scheme.implicit_viscosity) and dt > limits["viscous"]
 
 
-def scheme_terms(scene, scheme, acoustic_time_step, sound_speed, p0, implicit):
+def scheme_terms(scene, scheme, sound_speed, p0, implicit):
     """The :class:`Terms` of a scheme on a scene: each optional term's parameters, None
     where it is off (Numba then compiles the pair loops without it); ``implicit`` is the
     run's :class:`sphcore.viscosity.ImplicitViscosity`, active or not.
 
-    The transport velocity's coefficient is (dt_a / 2) p_b with dt_a [s] the acoustic
-    time-step limit cfl h / (c_s + V), not the step the run takes: so its strength, and
-    with it the steady state, does not depend on which limit sets dt (docs/decisions.md)."""
+    The transport velocity's coefficient is (dt_a / 2) p_b with dt_a = C h / (c_s + V) [s]
+    and C its own Courant number (``transport_velocity_courant``), not the step the run
+    takes: so its strength, and with it the steady state, depends neither on which limit
+    sets dt nor on the time step's cfl (docs/decisions.md)."""
     dx = scene.spacing
     h = scheme.smoothing_length_ratio * dx
     v_scale = max(scene.velocity_scale, 1e-30)
@@ -295,7 +309,8 @@ def scheme_terms(scene, scheme, acoustic_time_step, sound_speed, p0, implicit):
     repulsion = WallRepulsion(float(scheme.wall_repulsion_strength * v_scale**2),
                               float(scheme.wall_repulsion_cutoff_ratio * dx),
                               float(scheme.wall_repulsion_p1), float(scheme.wall_repulsion_p2))
-    transport = float(0.5 * acoustic_time_step * scheme.transport_velocity_background_pressure
+    drift_time = scheme.transport_velocity_courant * h / (sound_speed + scene.velocity_scale)
+    transport = float(0.5 * drift_time * scheme.transport_velocity_background_pressure
                       * scheme.rest_density * sound_speed**2)
     walls = MirrorWalls(float(scene.u_wall_bottom), float(scene.u_wall_top))
     return Terms(
@@ -381,8 +396,7 @@ class Solver:
         implicit = viscosity.allocate(
             implicit_viscosity_used(scheme, self.dt, self.dt_limits),
             scheme.implicit_viscosity_sweeps, self.dt, scene.n_fluid, self.lists.pairs.shape[1])
-        self.terms = scheme_terms(scene, scheme, self.dt_limits["cfl"], self.sound_speed, p0,
-                                  implicit)
+        self.terms = scheme_terms(scene, scheme, self.sound_speed, p0, implicit)
         self.guard = Guard(int(scheme.guard_check_every),
                            float(scheme.guard_max_density_deviation),
                            float(scheme.guard_max_mach * self.sound_speed),
@@ -447,7 +461,8 @@ class Solver:
 
     def _log_start(self):
         limits = self.dt_limits
-        kept = binding_limits(self.scheme, limits)
+        kept = (binding_limits(self.scheme, limits) if self.implicit_viscosity
+                else {k: v for k, v in limits.items() if k != "viscous_implicit"})
         binding = (min(kept, key=kept.get) if self.scheme.time_step_mode == "auto"
                    else "fixed")
         if self.implicit_viscosity:

@@ -91,22 +91,22 @@ def _cell_against_fem(config, name, resolution, average_time, profile_snapshots)
     return record["k_darcy"] / k_fem - 1.0, errors, record, scene, scheme, final, history
 
 
-# the fast check of the 32/64/128 study (results/cells/*.json), at 24 across. Measured with
-# the study scheme (quadratic no-slip, no artificial stress): square k +4.71%, profile L2
-# 6.09% (x = L/2) and 2.92% (x = L), scatter 1.8e-3; cylinder k -0.41%, 8.25% and 1.13%,
-# scatter 3.0e-3. With the linear (distance) no-slip, the scheme before: square +8.0%, 9.2%,
-# 7.3%; cylinder +1.4%, 9.4%, 0.7%. The bounds leave about 1.2x room, 2% in k for the ~1%
-# run-to-run spread (the steady stop moves with the noise), and the cylinder's small outlet
-# difference 2% (it moved between 0.7% and 1.3% with the scheme changes)
-BOUNDS = {"square": ((0.0, 0.057), {"mid": 0.073, "outlet": 0.035}),
-          "cylinder": ((-0.025, 0.02), {"mid": 0.099, "outlet": 0.02})}
+# the fast check of the 32/64/128 study (results/cells/*.json), at 24 across, averaged 0.2 s
+# over 5 profile snapshots as the study's runs are (with 0.1 s and 2 snapshots the profile
+# errors scattered by a factor 2-3 between runs: the cylinder's outlet 0.5-2.1%). Measured
+# with the study scheme at time_step.cfl 0.3 / 0.5: square k +4.76 / +4.88%, profile L2
+# 7.12 / 7.29% (x = L/2) and 4.30 / 4.33% (x = L); cylinder k -0.24 / -0.31%, 8.52 / 8.81%
+# and 1.31 / 1.16%. The bounds leave about 1.2x room, 2% in k for the ~1% run-to-run spread
+# (the steady stop moves with the noise), and the cylinder's small outlet difference 2%
+BOUNDS = {"square": ((0.0, 0.059), {"mid": 0.088, "outlet": 0.052}),
+          "cylinder": ((-0.025, 0.02), {"mid": 0.106, "outlet": 0.02})}
 SCATTER_BOUND = 7.5e-3
 
 
 @pytest.mark.parametrize("name", ["square", "cylinder"])
 def test_coarse_cell_permeability_and_profiles_close_to_fem(config, name):
     k_error, errors, record, scene, scheme, final, history = _cell_against_fem(
-        config, name, 24, 0.1, 2)
+        config, name, 24, 0.2, 5)
     (k_lo, k_hi), bound = BOUNDS[name]
     assert k_lo < k_error < k_hi
     for line in ("mid", "outlet"):

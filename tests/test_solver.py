@@ -76,9 +76,11 @@ def test_momentum_conserved_in_periodic_box(config):
     rng = np.random.default_rng(3)
     scene.velocities[:] = rng.normal(0, 1e-3, scene.velocities.shape)
     scene.velocity_scale = 3e-3
-    # every pair term on (the variant of the direct-sum test below)
+    # every pair term on (the variant of the direct-sum test below), the viscous term
+    # explicit: the implicit step's Jacobi sweep scales each particle's correction by its own
+    # diagonal, which conserves momentum only as far as the solve converges (docs/method.md)
     solver = Solver(scene, _scheme(config, xsph=True, artificial_stress=True,
-                                   density="continuity"),
+                                   density="continuity", implicit_viscosity=False),
                     Control(stop="steps", steps=200, sample_interval=1e-3))
     p_start = scene.velocities.sum(axis=0)
     result = solver.run()

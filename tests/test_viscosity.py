@@ -76,3 +76,35 @@ def test_the_implicit_step_keeps_its_own_fourier_bound(config):
     h = scheme.smoothing_length_ratio * scene.spacing
     assert limits["viscous"] < dt <= scheme.time_step_viscous_implicit * h * h / 1.0e-6
     assert dt < limits["cfl"]
+
+
+def test_the_implicit_step_is_taken_only_where_it_pays_for_its_cost(config):
+    # Poiseuille at 40 across: explicit viscous limit 1.13e-4 s, acoustic 2.86e-4 s (2.5x):
+    # implicit at the default min_step_ratio 1.3, explicit where the ratio asked is 3
+    from sphcore.scenes import poiseuille_channel
+    from sphcore.simulation import Scheme, choose_sound_speed, choose_time_step
+
+    scene = poiseuille_channel(40, WIDTH, FLOW["body_force"], 1.0e-6)
+    steps = {}
+    for ratio in (1.3, 3.0):
+        scheme = Scheme.from_config(config["fluid"], _channel_scheme(
+            config, implicit_viscosity={"enabled": True, "min_step_ratio": ratio}))
+        steps[ratio], limits = choose_time_step(scene, scheme,
+                                                choose_sound_speed(scene, scheme), 0.01)
+    assert limits["viscous"] < steps[1.3] <= limits["cfl"]
+    assert steps[3.0] <= limits["viscous"] and steps[1.3] > 2.4 * steps[3.0]
+
+
+def test_the_transport_velocity_does_not_depend_on_the_time_steps_cfl(config):
+    # its coefficient (dt_a / 2) p_b takes dt_a from its own Courant number
+    from porescale.geometry import cylinder_cell
+    from sphcore.porous import porous_cell
+    from sphcore.simulation import Control, Scheme, Solver
+
+    scene = porous_cell(cylinder_cell(0.5e-3), 16, 0.2, 1.0e-6, 1.0)
+    sph = scheme_config(config, config["study_scheme"])
+    control = Control(stop="steps", steps=1, sample_interval=1.0e-3)
+    solvers = [Solver(scene, Scheme.from_config(config["fluid"], deep_merge(
+        sph, {"time_step": {"cfl": cfl}})), control) for cfl in (0.3, 0.39)]
+    assert solvers[1].dt > 1.2 * solvers[0].dt
+    assert solvers[1].terms.transport_velocity == solvers[0].terms.transport_velocity > 0.0

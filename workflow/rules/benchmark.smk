@@ -48,6 +48,14 @@ use rule sph_channel as sph_channel_fixed_steps with:
         ),
 
 
+# a previous study's table, drawn beside this study's points (none: no input)
+PREVIOUS_STUDY = (
+    [str(Path(workflow.basedir) / config["benchmark"]["previous_study"]["table"])]
+    if config["benchmark"]["previous_study"]["table"]
+    else []
+)
+
+
 rule runtime_vs_error:
     input:
         script=workflow.source_path("../scripts/runtime_vs_error.py"),
@@ -60,6 +68,7 @@ rule runtime_vs_error:
         fem_channel="results/fem/channel_check.json",
         fem_ladders=expand("results/fem/{cell}/convergence.csv", cell=CELLS),
         sph_cells=expand("results/cells/{cell}.csv", cell=CELLS),
+        previous=PREVIOUS_STUDY,
     output:
         table="results/benchmark/runtime_vs_error.csv",
         png=report(
@@ -75,6 +84,7 @@ rule runtime_vs_error:
     params:
         flows=FLOWS,
         cells=CELLS,
+        previous_label=config["benchmark"]["previous_study"]["label"],
     script:
         "../scripts/runtime_vs_error.py"
 

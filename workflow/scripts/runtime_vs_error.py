@@ -4,7 +4,8 @@ Channels: SPH at each resolution (steady L2 error against the series solution; r
 without JIT), the paper's own settings (fixed dt = 1e-4 s, a fixed number of steps), and
 femref (max error against the exact profile). Cells: the FEM ladder (|k - k_ext| / k_ext
 against mesh + assembly + solve time) and SPH at each resolution (|k_SPH - k_FEM| / k_FEM
-against run time to steady state plus the averaging time).
+against run time to steady state plus the averaging time). A previous study's SPH points
+(benchmark.previous_study), where given, are drawn in grey beside them.
 """
 
 import matplotlib
@@ -14,7 +15,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 from matplotlib.ticker import NullFormatter  # noqa: E402
 
-from porescale import io, jobs  # noqa: E402
+from porescale import io, jobs, plots  # noqa: E402
 
 smk = snakemake  # noqa: F821
 log = jobs.setup_logging(smk.log[0])
@@ -64,6 +65,8 @@ for name, path in zip(smk.params.cells, smk.input.sph_cells):
                      "settings": "study scheme, adaptive dt, steady stop + averaging"})
 table = pd.DataFrame(rows)
 io.write_dataframe(smk.output.table, table)
+previous = (plots.previous_study_points(smk.input.previous[0], set(table["case"]))
+            if smk.input.get("previous") else None)
 
 cases = list(dict.fromkeys(table["case"]))
 ncol = 2
@@ -81,6 +84,9 @@ for ax, case in zip(axes.ravel(), cases):
         for _, r in grp.iterrows():
             ax.annotate(r["label"], (r["wall_s"], r["error"]), fontsize=6,
                         xytext=(3, 3), textcoords="offset points")
+    if previous is not None:
+        plots.draw_previous_study(ax, previous[previous["case"] == case],
+                                  smk.params.previous_label)
     ax.set_xlabel("wall time [s] (JIT excluded)")
     ax.set_ylabel("relative error [-]")
     ax.set_title(case.replace("_", " "), fontsize=10)
