@@ -66,6 +66,8 @@ sph:
     viscous: 0.15                # dt <= viscous h^2 / nu [1], (0, 1]
     viscous_implicit: 0.5        # in its place with implicit_viscosity: the bound of the
                                  # solve's Jacobi sweeps [1], (0, 2]; see D48
+    viscous_implicit_solid: 0.3  # viscous_implicit in a scene with solid particles, whose
+                                 # no-slip velocities the solve lags [1], (0, 2]; see D49
     force: 0.25                  # dt <= force sqrt(h / |b|) [1], (0, 1]
   guard:                         # divergence guard; see D19
     check_every: 10              # steps between checks [steps], >= 1
@@ -181,6 +183,15 @@ cells:
       cells: [cylinder]          # cells run again [-], square and/or cylinder
       smoothing_length_ratio: 1.3   # h / dx of those runs [1], 0.8-2.0
       resolutions: [32, 64, 128]    # [particles], values of cells.sph.resolutions
+  # SPH on the square cylinder arrays of fem.square_array, against FEM with and without
+  # inertia at cells.body_force; run control, averaging and throat check of cells.sph. The
+  # sound speed takes the Stokes FEM's peak speed of each point as the velocity scale. See D50
+  square_array_sph:
+    solid_fractions: [0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6]   # [1], values of
+                                                            # fem.square_array.solid_fractions
+    resolutions: [32, 64]        # rungs of the default run [particles], values of
+                                 # sweep_resolutions
+    sweep_resolutions: [32, 64, 128]   # rungs of `snakemake sph_sweep` [particles], 8-1024
   # FEM on the solid as the SPH lattice sees it (its lattice points inside the obstacle, as
   # pixels), at each SPH resolution; see D32
   lattice_fem:

@@ -59,6 +59,7 @@ cells:
     min_average_time: 0.03
     profile_snapshots: 2
     smoothing_check: {cells: [cylinder], smoothing_length_ratio: 1.3, resolutions: [16, 24]}
+  square_array_sph: {solid_fractions: [0.1, 0.4], resolutions: [16], sweep_resolutions: [16, 24]}
 media:
   resolution: 32
   berea: {fem_rasters: [64, 128]}

@@ -17,7 +17,8 @@ import numpy as np
 from porescale.geometry import narrowest_gap
 
 from .mesh import mesh_cell
-from .stokes import fluid_area, solve_stokes, superficial_velocity, velocity_on_points
+from .stokes import (fluid_area, peak_speed, solve_stokes, superficial_velocity,
+                     velocity_on_points)
 
 
 def level_sizes(mesh_cfg, levels, refinement):
@@ -151,8 +152,12 @@ def convergence_ladder(cell, fem_cfg, fluid, body_force, profile_points=201,
              "accept_rel_error": accept}, sol, prof)
 
 
-def square_array_sweep(solid_fractions, fem_cfg, fluid, level, cell_size, log=None):
-    """k and Sangani-Acrivos drag F/(mu U) = L^2 / k of square cylinder arrays."""
+def square_array_sweep(solid_fractions, fem_cfg, fluid, level, cell_size, body_force=1.0,
+                       navier_stokes=None, log=None):
+    """k [m^2] and Sangani-Acrivos drag F/(mu U) = L^2 / k of square cylinder arrays, solved
+    at ``body_force`` [N/kg]; the Stokes solution's peak speed [m/s] and pore Reynolds
+    number; with ``navier_stokes`` (the fem.navier_stokes settings) also k with inertia at
+    that body force."""
     from porescale.geometry import cylinder_for_solid_fraction
 
     sizes = level_sizes(fem_cfg["mesh"], level + 1, fem_cfg["refinement"])[level]
@@ -164,12 +169,23 @@ def square_array_sweep(solid_fractions, fem_cfg, fluid, level, cell_size, log=No
         s = dict(sizes)
         s["size"] = min(s["size"], gap / 4.0)
         s["surface_size"] = min(s["surface_size"], gap / 16.0)
-        measures, _ = solve_level(cell, s, fem_cfg["mesh"], fluid, 1.0, fem_cfg["order"])
+        measures, sol = solve_level(cell, s, fem_cfg["mesh"], fluid, body_force,
+                                    fem_cfg["order"], navier_stokes=navier_stokes)
         drag = cell_size**2 / measures["k_darcy"]
         rows.append({"solid_fraction": c, "k_darcy": measures["k_darcy"],
                      "k_over_L2": measures["k_darcy"] / cell_size**2, "drag": drag,
+                     "body_force": body_force, "peak_speed": peak_speed(sol),
+                     "reynolds": measures["reynolds"], "narrowest_gap": gap,
                      "dofs": measures["dofs"], "wall_s": measures["wall_s"]})
+        if navier_stokes is not None:
+            rows[-1].update(k_navier_stokes=measures["k_navier_stokes"],
+                            inertia_rel_diff=measures["k_navier_stokes"]
+                            / measures["k_darcy"] - 1.0,
+                            picard_iterations=measures["picard_iterations"])
         if log:
-            log.info("square array c = %.3g: k/L^2 = %.6g, F/(mu U) = %.6g (%d DOFs)", c,
-                     rows[-1]["k_over_L2"], drag, measures["dofs"])
+            log.info("square array c = %.3g: k/L^2 = %.6g, F/(mu U) = %.6g (%d DOFs)%s", c,
+                     rows[-1]["k_over_L2"], drag, measures["dofs"],
+                     f"; with inertia at b = {body_force:g} N/kg (Re {measures['reynolds']:.2f}) "
+                     f"{100 * rows[-1]['inertia_rel_diff']:+.3f}%"
+                     if navier_stokes is not None else "")
     return rows

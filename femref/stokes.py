@@ -234,6 +234,12 @@ def solve_stokes(mesh, lx, ly, viscosity, body_force, navier_stokes=False, tol_p
                           scalable=not navier_stokes and wall_speed is None)
 
 
+def peak_speed(sol):
+    """max |u| [m/s] over the velocity DOFs (P2: vertices and edge midpoints)."""
+    ux, uy = (sol.u[idx] for idx in sol.basis_u.split_indices())
+    return float(np.hypot(ux, uy).max())
+
+
 def superficial_velocity(sol):
     """U = (1 / cell area) int_fluid u_x dA [m/s]: the Darcy (superficial) velocity."""
     flux = asm(_velocity_x, sol.basis_u, u=sol.basis_u.interpolate(sol.u))

@@ -7,7 +7,8 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from sphcore.kernel import SUPPORT, w_quintic
-from sphcore.simulation import Control, Solver
+from sphcore.porous import porous_cell
+from sphcore.simulation import Control, Scheme, Solver, jit_warmup
 
 
 def interpolate_velocity(positions, velocities, points, geometry, h, lx, ly):
@@ -148,3 +149,27 @@ def porous_flow(scene, geometry, scheme, control, average_time, profile_points,
                + [settle.time + t for t in average.history["time"][1:]],
                "mean_u": settle.history["mean_u"] + average.history["mean_u"][1:]}
     return record, {"y": y, **profiles}, average, history
+
+
+def run_cell(cell, resolution, fluid, sph, body_force, run_control, averaging, profile_points,
+             profile_snapshots, log, velocity_scale=None):
+    """SPH on one periodic cell at ``resolution`` particles across, to steady state and
+    averaged (:func:`porescale.averaging.porous_flow`); ``velocity_scale`` [m/s] sets the
+    sound speed and the CFL step (default: the cell's geometric estimate, see
+    :func:`sphcore.porous.porous_cell`). Returns (record, profiles, final state, history,
+    scene, JIT seconds)."""
+    scheme = Scheme.from_config(fluid, sph)
+    compile_s = jit_warmup(scheme, scenes=("cell",))
+    log.info("JIT compile / cache load: %.2f s", compile_s)
+    scene = porous_cell(cell, resolution, body_force, scheme.viscosity,
+                        scheme.smoothing_length_ratio, velocity_scale=velocity_scale)
+    log.info("%s: %d fluid + %d solid particles (%d deep solid dropped), lattice porosity %.5f "
+             "(geometry %.5f), velocity scale %.4g m/s", cell.name, scene.n_fluid,
+             scene.n_solid, scene.extra["solid_particles_dropped"],
+             scene.extra["lattice_porosity"], cell.porosity, scene.velocity_scale)
+    record, profiles, final, history = porous_flow(
+        scene, cell, scheme, Control.from_config(run_control), profile_points=profile_points,
+        profile_snapshots=profile_snapshots, log=log, **averaging)
+    record.update(cell=cell.name, porosity=cell.porosity, body_force=body_force,
+                  smoothing_length_ratio=scheme.smoothing_length_ratio, compile_s=compile_s)
+    return record, profiles, final, history, scene, compile_s

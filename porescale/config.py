@@ -240,6 +240,17 @@ def _semantic_problems(config):
     if abs(k - round(k)) > 1e-6 * k:
         problems.append(f"sph.time_step.fixed = {ts['fixed']} is not allowed; allowed: a "
                         f"divisor of run_control.sample_interval = {interval}")
+    array = config["cells"]["square_array_sph"]
+    for c in array["solid_fractions"]:
+        if not any(math.isclose(c, f, rel_tol=1e-9)
+                   for f in config["fem"]["square_array"]["solid_fractions"]):
+            problems.append(f"cells.square_array_sph.solid_fractions: {c} is not allowed; "
+                            f"allowed: values of fem.square_array.solid_fractions (the FEM "
+                            f"points it is compared with)")
+    for n in array["resolutions"]:
+        if n not in array["sweep_resolutions"]:
+            problems.append(f"cells.square_array_sph.resolutions: {n} is not allowed; allowed: "
+                            f"values of cells.square_array_sph.sweep_resolutions")
     sq = config["fem"]["square_array"]
     if len(sq["solid_fractions"]) != len(sq["reference_drag"]):
         problems.append(f"fem.square_array.reference_drag has {len(sq['reference_drag'])} "

@@ -143,8 +143,8 @@ properties:
     description: "regular periodic cells: one centred obstacle (square or cylinder)"
     type: object
     additionalProperties: false
-    required: [size, body_force, porosity_tolerance, profile_points, sph, lattice_fem, square,
-               cylinder]
+    required: [size, body_force, porosity_tolerance, profile_points, sph, square_array_sph,
+               lattice_fem, square, cylinder]
     properties:
       size: {$ref: "#/$defs/positive", default: 1.0e-3, unit: "m",
              description: "side L of the square periodic cell"}
@@ -213,6 +213,32 @@ properties:
                 default: [32, 64, 128]
                 unit: "particles"
                 description: "particles across the cell of those runs (values of cells.sph.resolutions)"
+      square_array_sph:
+        description: "SPH on the square cylinder arrays of fem.square_array, against FEM with and without inertia at cells.body_force"
+        type: object
+        additionalProperties: false
+        required: [solid_fractions, resolutions, sweep_resolutions]
+        properties:
+          solid_fractions:
+            type: array
+            items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.785}
+            minItems: 1
+            default: [0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6]
+            unit: "1"
+            description: "solid area fractions of the points (values of fem.square_array.solid_fractions)"
+          resolutions:
+            type: array
+            items: {type: integer, minimum: 8, maximum: 1024}
+            default: [32, 64]
+            unit: "particles"
+            description: "particles across the cell of the default run's rungs (values of sweep_resolutions)"
+          sweep_resolutions:
+            type: array
+            items: {type: integer, minimum: 8, maximum: 1024}
+            minItems: 1
+            default: [32, 64, 128]
+            unit: "particles"
+            description: "particles across the cell of the rungs of `snakemake sph_sweep`"
       lattice_fem:
         description: "FEM on the obstacle as the SPH lattice sees it (its lattice points inside the solid, as pixels), at each SPH resolution"
         type: object

@@ -128,3 +128,47 @@ def draw_previous_study(ax, points, label):
         for _, row in group.iterrows():
             ax.annotate(row["label"], (row["wall_s"], row["error"]), fontsize=5, color="0.5",
                         xytext=(3, -7), textcoords="offset points")
+
+
+def square_array_sph_figure(rows):
+    """SPH - FEM [%] against solid fraction on the square-array sweep, one line per
+    resolution: against the FEM with inertia (solid) and Stokes (dashed), the standard error
+    as error bars; refused rungs marked on the axis. Right: the FEM's inertial correction
+    k_NS / k_Stokes - 1 [%] and the pore Reynolds number."""
+    fig, (ax, ax_fem) = plt.subplots(1, 2, figsize=(11, 4.2),
+                                     gridspec_kw={"width_ratios": [1.6, 1]})
+    resolutions = sorted({r["resolution"] for r in rows})
+    for k, n in enumerate(resolutions):
+        run = [r for r in rows if r["resolution"] == n and not r["refused"]]
+        refused = [r for r in rows if r["resolution"] == n and r["refused"]]
+        color = f"C{k}"
+        c = [r["solid_fraction"] for r in run]
+        ax.errorbar(c, [100 * r["k_rel_diff_navier_stokes"] for r in run],
+                    yerr=[100 * r["standard_error"] for r in run], fmt="o-", color=color,
+                    capsize=3, label=f"SPH {n} across vs FEM with inertia")
+        ax.plot(c, [100 * r["k_rel_diff_stokes"] for r in run], "s--", color=color, mfc="none",
+                label=f"SPH {n} across vs Stokes FEM")
+        if refused:
+            ax.plot([r["solid_fraction"] for r in refused], [0.0] * len(refused), "x",
+                    color=color, ms=9, label=f"{n} across refused (gap too narrow)")
+    ax.axhline(0.0, color="k", lw=0.8, label="FEM reference")
+    ax.set_xlabel("solid fraction c [-]")
+    ax.set_ylabel("k_SPH / k_FEM - 1 [%]")
+    ax.set_title("SPH against FEM on square arrays of cylinders", fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    fem = {r["solid_fraction"]: r for r in rows}
+    c = sorted(fem)
+    ax_fem.plot(c, [100 * fem[x]["inertia_rel_diff"] for x in c], "^-", color="C2",
+                label="FEM: k with inertia / Stokes k - 1")
+    ax_fem.set_xlabel("solid fraction c [-]")
+    ax_fem.set_ylabel("inertial correction [%]")
+    ax_fem.grid(alpha=0.3)
+    ax_re = ax_fem.twinx()
+    ax_re.semilogy(c, [fem[x]["reynolds"] for x in c], "v:", color="C3",
+                   label="pore Reynolds number")
+    ax_re.set_ylabel("pore Reynolds number u_intrinsic gap / nu [-]")
+    lines = ax_fem.get_lines() + ax_re.get_lines()
+    ax_fem.legend(lines, [line.get_label() for line in lines], fontsize=7)
+    ax_fem.set_title("inertia at the cells' body force (FEM)", fontsize=10)
+    return fig

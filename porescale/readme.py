@@ -146,7 +146,9 @@ def section_rows(summary, section, row):
             return []
         return [(section, "the whole section", MISSING)]
     labels = LABELS[section]
-    return [row(summary, key, labels.get(key, key)) for key in entries]
+    # a section's list-valued entries (cells.square_array_sph) are not single geometries
+    return [row(summary, key, labels.get(key, key)) for key, value in entries.items()
+            if isinstance(value, dict)]
 
 
 def headline_rows(summary):

@@ -16,7 +16,7 @@ import yaml
 
 from .config import scheme
 from .readme import LABELS
-from .summary import SPEED_BENCHMARK
+from .summary import SPEED_BENCHMARK, regular_cells
 
 
 def medium_label(name):
@@ -148,7 +148,7 @@ def claims(summary, config):
             "ours": f"{pct(study_err[0], 3)} L2 error ({study_err[1]})",
             "target": f"&le; {pct(t['channel_error'], 1)} L2 at every time",
             "met": study_err[0] <= t["channel_error"], "section": "validation"})
-    cells = summary.get("cells", {})
+    cells = regular_cells(summary)
     cell_diffs = [(abs(c["k_rel_diff"]), f"k, {name}, {c['sph']['resolution']} across")
                   for name, c in cells.items() if "sph" in c]
     cell_diffs += [(err, f"profile x = {'L/2' if line == 'mid' else 'L'}, {name}")
@@ -196,7 +196,7 @@ def geometries(summary, config):
     target, met}."""
     t = config["targets"]
     rows = []
-    for name, c in summary.get("cells", {}).items():
+    for name, c in regular_cells(summary).items():
         if "sph" not in c:
             continue
         n = c["sph"]["resolution"]
@@ -382,7 +382,7 @@ def fem_cell_row(name, cell):
 
 
 def fem_cells_section(summary, config, figures):
-    cells = summary.get("cells", {})
+    cells = regular_cells(summary)
     if not cells:
         return ""
     rows = [fem_cell_row(name, c) for name, c in cells.items()]
@@ -419,6 +419,33 @@ def fem_cells_section(summary, config, figures):
         + figures_html(figures, {"fem_square_array": "square-array drag vs Sangani & Acrivos"}))
 
 
+def ladder_words(fit):
+    """(observed order, extrapolated k, error estimate, against the FEM with inertia) of an
+    SPH ladder (porescale.ladder.extrapolate), or why it is not extrapolated."""
+    if fit is None:
+        return ["-", "fewer than three rungs", "-", "-"]
+    if not fit["asymptotic"]:
+        return ["-", "not asymptotic: " + html.escape(fit["reason"]),
+                num(fit["error_estimate"], 3), "-"]
+    within = " (FEM within it)" if fit.get("fem_within_error") else " (FEM outside it)"
+    return [f"{fit['observed_order']:.2f}", num(fit["extrapolated"], 6),
+            num(fit["error_estimate"], 3), pct(fit["k_rel_diff_navier_stokes"], 2, "+") + within]
+
+
+def ladder_table(cells):
+    """The cells' SPH ladders, extrapolated where they are asymptotic."""
+    rows = [[name] + ladder_words(c["ladder"]) for name, c in cells.items() if "ladder" in c]
+    if not rows:
+        return ""
+    return ("<p>The SPH ladder extrapolated, as the FEM ladder is: observed order and "
+            "Richardson-extrapolated k from the three finest rungs, where the increments "
+            "have one sign, shrink, and each exceeds two combined standard errors.</p>"
+            + table(["cell", "observed order", "k extrapolated [m^2]",
+                     "error estimate [m^2]", "vs FEM with inertia"], rows,
+                    "error estimate: |k_ext - k_finest| plus the finest run's standard error "
+                    "where asymptotic, else the last increment (or two standard errors)."))
+
+
 def smoothing_table(cells):
     """The cells' runs at a larger h / dx (cells.sph.smoothing_check), if any."""
     rows = [[name, c["resolution"], f"{c['smoothing_length_ratio']:g}", num(c["k_sph"], 6),
@@ -450,11 +477,12 @@ def scheme_words(sph):
 
 
 def sph_cells_section(summary, config, figures):
-    cells = summary.get("cells", {})
+    cells = regular_cells(summary)
     if not cells or not all("sph" in c for c in cells.values()):
         return ""
     rows = [[name, r["resolution"], r["particles"], num(r["k_sph"], 6), num(r["k_fem"], 6),
-             pct(r["k_rel_diff"], 2, "+"), num(r["k_fem_lattice"], 6),
+             pct(r["k_rel_diff_navier_stokes"], 2, "+") if "k_rel_diff_navier_stokes" in r
+             else "-", pct(r["k_rel_diff"], 2, "+"), num(r["k_fem_lattice"], 6),
              pct(r["k_rel_diff_lattice"], 2, "+"), pct(r["scatter"], 2),
              pct(r["standard_error"]), pct(r["profile_l2_mid"], 2),
              pct(r["profile_l2_outlet"], 2), f"{r['steady_time']:.2f}",
@@ -472,18 +500,54 @@ def sph_cells_section(summary, config, figures):
         "scheme without the staircase error of the particle geometry (zero for the square, "
         "whose sides lie between lattice rows).</p>"
         + table(["cell", "across", "fluid particles", "k SPH [m^2]", "k FEM [m^2]",
-                 "k difference", "k FEM, lattice staircase [m^2]", "difference to it",
+                 "vs FEM with inertia", "vs Stokes FEM", "k FEM, lattice staircase [m^2]",
+                 "difference to it",
                  "scatter", "standard error of k", "L2 x = L/2", "L2 x = L",
                  "steady at [s]", "averaged for [s]", "steps", "wall [s]"], rows,
                 "k = nu U / b with U the superficial velocity; differences (k_SPH - k_FEM) / "
-                "k_FEM; profiles ||u_SPH - u_FEM||_2 / ||u_FEM||_2 over the line's points; "
+                "k_FEM, against the FEM with inertia at the same body force (SPH carries it) "
+                "and against the Stokes FEM (k FEM, the paper's comparison); profiles ||u_SPH - u_FEM||_2 / ||u_FEM||_2 over the line's points; "
                 "scatter: relative standard deviation of the mean velocity over the "
                 "averaging time; standard error: that of its time average.")
+        + ladder_table(cells)
         + smoothing_table(cells)
         + figures_html(figures, {
             "cells_profiles": "SPH vs FEM u_x(y) (paper figure 3)",
             "cells_convergence": "SPH - FEM differences against resolution",
             "cells_particles": "SPH particle fields"}))
+
+
+def square_array_sph_section(summary, figures):
+    """SPH against FEM, with and without inertia, on the square-array sweep."""
+    points = summary.get("cells", {}).get("square_array_sph")
+    if not points:
+        return ""
+    rows = [[f"{r['solid_fraction']:g}", r["resolution"],
+             "-" if r["narrowest_gap_spacings"] is None else f"{r['narrowest_gap_spacings']:.1f}",
+             f"{r['reynolds']:.2f}",
+             "refused: " + html.escape(r["refused"]) if r["refused"] else num(r["k_darcy"], 6),
+             "" if r["refused"] else pct(r["k_rel_diff_navier_stokes"], 2, "+"),
+             "" if r["refused"] else pct(r["k_rel_diff_stokes"], 2, "+"),
+             "" if r["refused"] else pct(r["standard_error"]),
+             "" if r["refused"] else r["steps"],
+             "" if r["refused"] else f"{r['wall_s']:.1f}",
+             ladder_words(r.get("ladder"))[1]
+             if r["resolution"] == max(p["resolution"] for p in points
+                                       if p["solid_fraction"] == r["solid_fraction"])
+             else ""] for r in points]
+    return (
+        "<p>The cylinder arrays of the FEM's Sangani-Acrivos check, with SPH at the cells' "
+        "body force, against the FEM of the same point with inertia (SPH carries it) and "
+        "without (Stokes, the paper's comparison).</p>"
+        + table(["solid fraction", "across", "narrowest gap [spacings]", "Re", "k SPH [m^2]",
+                 "vs FEM with inertia", "vs Stokes FEM", "standard error of k", "steps",
+                 "wall [s]", "k extrapolated [m^2]"], rows,
+                "differences (k_SPH - k_FEM) / k_FEM; Re = u_intrinsic g / nu of the Stokes "
+                "FEM, g the narrowest gap; a refused rung's gap is below "
+                "cells.sph.min_throat_spacings.")
+        + figures_html(figures, {
+            "square_array_sph": "SPH - FEM on the square-array sweep",
+            "square_array_sph_full": "SPH - FEM on the square-array sweep, every rung"}))
 
 
 def berea_fem_words(media, resolution):
@@ -681,6 +745,8 @@ def sections(summary, config, figures):
                                                                          figures)),
         ("cells", "SPH against FEM on the regular cells (paper figure 3)",
          sph_cells_section(summary, config, figures)),
+        ("square_array_sph", "SPH against FEM across porosities (square arrays)",
+         square_array_sph_section(summary, figures)),
         ("media", "Porous media and the Darcy sweep (paper figures 4-7)",
          media_section(summary, config, figures)),
         ("runtime", "Run time against error", runtime_section(summary, figures)),

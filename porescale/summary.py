@@ -28,6 +28,12 @@ SPEED_BENCHMARK = {"resolution": 40, "threads": 2}
 LOG_TIME = re.compile(r"(\d{4}-\d\d-\d\d \d\d:\d\d:\d\d,\d{3}) ")
 
 
+def regular_cells(summary):
+    """{name: record} of the summary's regular cells (cells.square_array_sph, the sweep's
+    list, left out)."""
+    return {name: c for name, c in summary.get("cells", {}).items() if isinstance(c, dict)}
+
+
 def validation_entries(names, paths):
     """{entry name: its record's contract and report keys} of the channel runs."""
     out = {}
@@ -52,7 +58,11 @@ def build(inputs, entries, media, job_rules, root="."):
         "machine": jobs.machine(),
         "validation": validation,
         "benchmark": benchmark,
-        "cells": {rec["cell"]: rec for rec in map(io.read_json, inputs["cells"])},
+        "cells": {**{rec["cell"]: rec for rec in map(io.read_json, inputs["cells"])},
+                  # every rung computed: the sph_sweep target's where it has run
+                  "square_array_sph": io.read_json(
+                      (inputs.get("square_array_sph_full") or [inputs["square_array_sph"]])[0]
+                  )["points"]},
         "media": {name: io.read_json(path) for name, path in zip(media, inputs["media"])},
         "fem_checks": {"channel": io.read_json(inputs["fem_channel"]),
                        "square_array": io.read_json(inputs["fem_square_array"])},

@@ -123,6 +123,7 @@ class Scheme:
     time_step_cfl: float
     time_step_viscous: float
     time_step_viscous_implicit: float
+    time_step_viscous_implicit_solid: float
     time_step_force: float
     guard_check_every: int                  # [steps]
     guard_max_density_deviation: float
@@ -240,7 +241,7 @@ def choose_time_step(scene, scheme, sound_speed, sample_interval):
     limits = time_step_limits(h, sound_speed, scene.velocity_scale, scheme.viscosity,
                               math.hypot(*scene.body_force), scheme.time_step_cfl,
                               scheme.time_step_viscous, scheme.time_step_force,
-                              scheme.time_step_viscous_implicit
+                              implicit_bound(scene, scheme)
                               if scheme.implicit_viscosity else None)
     binding = binding_limits(scheme, limits)
     if scheme.time_step_mode == "fixed":
@@ -273,6 +274,16 @@ def choose_time_step(scene, scheme, sound_speed, sample_interval):
 def _dividing_step(sample_interval, limit):
     """The largest step [s] at most ``limit`` [s] that divides the sample interval."""
     return sample_interval / math.ceil(sample_interval / limit - 1e-9)
+
+
+def implicit_bound(scene, scheme):
+    """The implicit viscous step's Fourier bound [1] on a scene: ``viscous_implicit``, or
+    ``viscous_implicit_solid`` with solid particles, whose no-slip velocities the solve takes
+    from the last rate evaluation (an explicit coupling: a cylinder cell at 128 across
+    diverged at a Fourier number of 0.48, docs/decisions.md D49)."""
+    if scene.n_solid > 0:
+        return scheme.time_step_viscous_implicit_solid
+    return scheme.time_step_viscous_implicit
 
 
 def binding_limits(scheme, limits):

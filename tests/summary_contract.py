@@ -27,6 +27,14 @@ def assert_summary_contract(s):
             assert key in c["sph"], (cell, key)
         assert c["k_rel_diff"] == pytest.approx(c["sph"]["k_darcy"] / fem["k_darcy"] - 1)
         assert set(c["profile_l2_rel_error"]) == {"mid", "outlet"}
+    # SPH on the square-array sweep, against FEM with and without inertia
+    sweep = s["cells"]["square_array_sph"]
+    assert sweep
+    for e in sweep:
+        assert {"solid_fraction", "resolution", "k_darcy", "k_rel_diff_stokes",
+                "k_rel_diff_navier_stokes"} <= set(e)
+        if not e["refused"]:
+            assert e["k_rel_diff_stokes"] > e["k_rel_diff_navier_stokes"]   # inertia lowers k
     for name, k_paper in (("berea", 2.74e-11), ("random", 4.64e-10)):
         m = s["media"][name]
         assert m["percolates"] and m["k_paper"] == k_paper

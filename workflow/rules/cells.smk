@@ -112,6 +112,7 @@ rule compare_cell:
         "../envs/study.yaml"
     params:
         resolution=CELL_SPH["resolution"],
+        code=source_fingerprint(Path(workflow.basedir) / "porescale", only=("ladder.py",)),
     script:
         "../scripts/compare_cell.py"
 
@@ -160,3 +161,94 @@ rule cells_figure:
         target=config["targets"]["cell_difference"],
     script:
         "../scripts/cells_figure.py"
+
+
+# SPH on the square cylinder arrays of the FEM's Sangani-Acrivos sweep, against FEM with and
+# without inertia (D50): the default run's rungs, and every rung in target sph_sweep
+
+wildcard_constraints:
+    fraction=r"[0-9.]+",
+
+
+rule sph_array:
+    input:
+        script=workflow.source_path("../scripts/sph_array.py"),
+        jit=SPH_JIT,
+        fem="results/fem/square_array.json",
+    output:
+        record="results/sph/square_array/c{fraction}_n{resolution}.json",
+    log:
+        "results/logs/sph/square_array/c{fraction}_n{resolution}.log",
+    benchmark:
+        "results/benchmarks/sph/square_array/c{fraction}_n{resolution}.tsv"
+    conda:
+        "../envs/study.yaml"
+    threads: 2
+    resources:
+        mem_mb=2000,
+        runtime=lambda w: 10 + int(w.resolution) ** 3 // 20000,
+    params:
+        cell_size=config["cells"]["size"],
+        body_force=config["cells"]["body_force"],
+        profile_points=config["cells"]["profile_points"],
+        fluid=config["fluid"],
+        sph=sph_scheme(STUDY_SCHEME),
+        scheme_name=STUDY_SCHEME,
+        run_control=job_params.run_control_with(config, CELL_SPH["run_control"]),
+        averaging=job_params.averaging(CELL_SPH),
+        profile_snapshots=CELL_SPH["profile_snapshots"],
+        min_throat_spacings=CELL_SPH["min_throat_spacings"],
+        code=sph_code("averaging.py", "array_sweep.py", "media.py"),
+    script:
+        "../scripts/sph_array.py"
+
+
+rule compare_square_array_sph:
+    input:
+        script=workflow.source_path("../scripts/compare_square_array_sph.py"),
+        fem="results/fem/square_array.json",
+        sph=array_records(ARRAY_SPH["resolutions"]),
+    output:
+        table="results/cells/square_array_sph.csv",
+        record="results/cells/square_array_sph.json",
+        figure=report(
+            "results/figures/square_array_sph.png",
+            caption="../report/square_array_sph.rst",
+            category="Regular cells",
+        ),
+        figure_svg="results/figures/square_array_sph.svg",
+    log:
+        "results/logs/cells/square_array_sph.log",
+    conda:
+        "../envs/study.yaml"
+    params:
+        code=source_fingerprint(
+            Path(workflow.basedir) / "porescale", only=("array_sweep.py", "ladder.py", "plots.py")
+        ),
+    script:
+        "../scripts/compare_square_array_sph.py"
+
+
+use rule compare_square_array_sph as compare_square_array_sph_full with:
+    # every rung of sweep_resolutions (target sph_sweep)
+    input:
+        script=workflow.source_path("../scripts/compare_square_array_sph.py"),
+        fem="results/fem/square_array.json",
+        sph=array_records(ARRAY_SPH["sweep_resolutions"]),
+    output:
+        table="results/cells/square_array_sph_full.csv",
+        record="results/cells/square_array_sph_full.json",
+        figure=report(
+            "results/figures/square_array_sph_full.png",
+            caption="../report/square_array_sph.rst",
+            category="Regular cells",
+        ),
+        figure_svg="results/figures/square_array_sph_full.svg",
+    log:
+        "results/logs/cells/square_array_sph_full.log",
+
+
+rule sph_sweep:
+    # SPH on the square-array sweep at every resolution of sweep_resolutions
+    input:
+        "results/cells/square_array_sph_full.json",

@@ -1,3 +1,4 @@
+import os
 import sys
 from pathlib import Path
 
@@ -72,3 +73,15 @@ def sph_medium_geometry(wildcards):
     if wildcards.medium == "berea" and "resolution" in wildcards.keys():
         return f"results/media/berea/geometry_n{wildcards.resolution}.npz"
     return f"results/media/{wildcards.medium}/geometry.npz"
+
+
+ARRAY_SPH = config["cells"]["square_array_sph"]
+
+
+def array_records(resolutions):
+    """The SPH records of every sweep point at these resolutions."""
+    return expand(
+        "results/sph/square_array/c{fraction}_n{resolution}.json",
+        fraction=[f"{c:g}" for c in ARRAY_SPH["solid_fractions"]],
+        resolution=resolutions,
+    )

@@ -79,6 +79,7 @@ rule fem_square_array:
         fem=job_params.fem_settings(config),
         fluid=config["fluid"],
         cell_size=config["cells"]["size"],
+        body_force=config["cells"]["body_force"],
         code=FEM_CODE,
     script:
         "../scripts/fem_square_array.py"
@@ -123,6 +124,7 @@ rule cells:
     # the regular cells (paper section 3.1): FEM, SPH at every resolution, comparison
     input:
         expand("results/cells/{cell}.json", cell=CELLS),
+        "results/cells/square_array_sph.json",
         rules.fem_figures.output.profiles,
         "results/figures/cells_profiles.png",
 

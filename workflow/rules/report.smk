@@ -26,6 +26,8 @@ FIGURES = [
     *rules.validation.input,
     *rules.fem_figures.output,
     *rules.cells_figure.output,
+    rules.compare_square_array_sph.output.figure,
+    rules.compare_square_array_sph.output.figure_svg,
     *rules.media_figure.output,
     rules.medium_berea.output.figure,
     rules.medium_random.output.figure,
@@ -56,6 +58,11 @@ rule summary:
         convergence=expand("results/validation/{flow}_convergence.json", flow=FLOWS),
         sph_benchmark="results/benchmark/sph_channel.json",
         cells=expand("results/cells/{cell}.json", cell=CELLS),
+        square_array_sph="results/cells/square_array_sph.json",
+        # every rung, once target sph_sweep has built it
+        square_array_sph_full=lambda w: [
+            p for p in ["results/cells/square_array_sph_full.json"] if os.path.exists(p)
+        ],
         media=expand("results/media/{medium}.json", medium=MEDIA),
         fem_channel="results/fem/channel_check.json",
         fem_square_array="results/fem/square_array.json",
@@ -89,6 +96,12 @@ rule report:
         script=workflow.source_path("../scripts/report.py"),
         summary="results/summary.json",
         figures=FIGURES,
+        # the sweep at every rung, once target sph_sweep has built it
+        figures_full=lambda w: [
+            p
+            for p in ["results/figures/square_array_sph_full.png"]
+            if os.path.exists(p)
+        ],
     output:
         "results/report/index.html",
     log:

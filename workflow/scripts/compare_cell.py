@@ -1,6 +1,8 @@
 """Snakemake job: SPH against the FEM reference on one regular cell, at every resolution.
 
-Norms: k_rel_diff = (k_sph - k_fem) / k_fem against the converged FEM on the exact shape;
+Norms: k_rel_diff = (k_sph - k_fem) / k_fem against the converged Stokes FEM on the exact
+shape, k_rel_diff_navier_stokes against its Navier-Stokes solve at the same body force (the
+matching physics: SPH carries inertia);
 k_rel_diff_lattice the same against FEM on the solid as the lattice sees it (its points
 inside the obstacle, as pixels), which isolates the SPH scheme's error from the staircase
 error of a particle lattice; profile_l2_rel_error = ||u_sph - u_fem||_2 /
@@ -11,7 +13,7 @@ profile taken on the same points.
 import numpy as np
 import pandas as pd
 
-from porescale import io, jobs
+from porescale import io, jobs, ladder
 
 smk = snakemake  # noqa: F821
 log = jobs.setup_logging(smk.log[0])
@@ -29,12 +31,15 @@ for rec_path, prof_path, lat_path in zip(smk.input.sph, smk.input.sph_profiles,
         ref = np.interp(prof["y"], fem_prof["y"], fem_prof[f"u_{line}"])
         errors[line] = float(np.linalg.norm(prof[f"u_{line}"] - ref) / np.linalg.norm(ref))
     k_diff = (sph["k_darcy"] - fem["fem"]["k_darcy"]) / fem["fem"]["k_darcy"]
+    k_diff_ns = sph["k_darcy"] / fem["fem"]["k_navier_stokes"] - 1.0
     by_resolution[sph["resolution"]] = {"sph": sph, "k_rel_diff": k_diff,
+                                        "k_rel_diff_navier_stokes": k_diff_ns,
                                         "k_rel_diff_lattice": k_diff_lattice,
                                         "k_fem_lattice": lattice["k_darcy"],
                                         "profile_l2_rel_error": errors}
     rows.append({"resolution": sph["resolution"], "k_sph": sph["k_darcy"],
                  "k_fem": fem["fem"]["k_darcy"], "k_rel_diff": k_diff,
+                 "k_rel_diff_navier_stokes": k_diff_ns,
                  "k_fem_lattice": lattice["k_darcy"], "k_rel_diff_lattice": k_diff_lattice,
                  "lattice_porosity": lattice["porosity"],
                  "profile_l2_mid": errors["mid"], "profile_l2_outlet": errors["outlet"],
@@ -57,11 +62,23 @@ record = {
     "sph": {k: chosen["sph"][k] for k in sph_keys if k in chosen["sph"]},
     "fem": fem["fem"],
     "k_rel_diff": chosen["k_rel_diff"],
+    "k_rel_diff_navier_stokes": chosen["k_rel_diff_navier_stokes"],
     "k_rel_diff_lattice": chosen["k_rel_diff_lattice"],
     "k_fem_lattice": chosen["k_fem_lattice"],
     "profile_l2_rel_error": chosen["profile_l2_rel_error"],
     "resolutions": sorted(rows, key=lambda r: r["resolution"]),
 }
+# the SPH ladder's observed order and extrapolated k, against the FEM with inertia
+ladder_rows = record["resolutions"]
+record["ladder"] = ladder.extrapolate([r["resolution"] for r in ladder_rows],
+                                      [r["k_sph"] for r in ladder_rows],
+                                      [r["k_sph"] * r["standard_error"] for r in ladder_rows])
+if record["ladder"]["asymptotic"]:
+    k_ext = record["ladder"]["extrapolated"]
+    record["ladder"]["k_rel_diff_navier_stokes"] = k_ext / fem["fem"]["k_navier_stokes"] - 1.0
+    record["ladder"]["fem_within_error"] = (abs(k_ext - fem["fem"]["k_navier_stokes"])
+                                            <= record["ladder"]["error_estimate"])
+log.info("%s SPH ladder: %s", fem["cell"], record["ladder"])
 # the same cell at a larger h / dx, against the same FEM
 record["smoothing_check"] = []
 for path in smk.input.smoothing_check:

@@ -1,5 +1,5 @@
 """Snakemake job: permeability of square arrays of cylinders over solid fraction, against the
-drag of Sangani & Acrivos (1982)."""
+drag of Sangani & Acrivos (1982), and with inertia at the cells' body force."""
 
 import pandas as pd
 
@@ -10,7 +10,8 @@ smk = snakemake  # noqa: F821
 log = jobs.setup_logging(smk.log[0])
 p = smk.params
 rows = square_array_sweep(p.sweep["solid_fractions"], p.fem, p.fluid, p.sweep["level"],
-                          p.cell_size, log=log)
+                          p.cell_size, body_force=p.body_force,
+                          navier_stokes=p.fem["navier_stokes"], log=log)
 for row, ref in zip(rows, p.sweep["reference_drag"]):
     row["reference_drag"] = ref
     row["drag_rel_diff"] = (row["drag"] - ref) / ref

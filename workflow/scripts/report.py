@@ -7,7 +7,11 @@ from porescale.report import page
 
 def main(smk):
     log = jobs.setup_logging(smk.log[0])
-    text = page(io.read_json(smk.input.summary), dict(smk.params.config), smk.input.figures)
+    # the sweep's figure at every rung replaces the default run's where it exists
+    figures = [p for p in smk.input.figures
+               if not (smk.input.figures_full and p.endswith("square_array_sph.png"))]
+    text = page(io.read_json(smk.input.summary), dict(smk.params.config),
+                figures + list(smk.input.figures_full))
     io.write_text(smk.output[0], text)
     log.info("wrote %s (%d bytes)", smk.output[0], len(text))
 

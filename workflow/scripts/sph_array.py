@@ -1,0 +1,36 @@
+"""Snakemake job: SPH on one point of the square-array sweep at one resolution, to steady
+state and averaged; a rung whose narrowest gap is too narrow is recorded as refused."""
+
+import sys
+
+from porescale import array_sweep, io, jobs, media
+from porescale.averaging import run_cell
+from sphcore.simulation import NotSteady, SimulationDiverged
+
+smk = snakemake  # noqa: F821
+log = jobs.setup_logging(smk.log[0])
+threads = jobs.set_threads(smk.threads)
+p = smk.params
+fraction, resolution = float(smk.wildcards.fraction), int(smk.wildcards.resolution)
+cell = array_sweep.point_cell(fraction, p.cell_size)
+throat = media.throat_width(~media.lattice_raster(cell, resolution))
+if throat < p.min_throat_spacings:
+    reason = (f"narrowest gap {throat:.2f} lattice spacings at {resolution} across, below "
+              f"cells.sph.min_throat_spacings = {p.min_throat_spacings}")
+    log.warning("%s: refused: %s", cell.name, reason)
+    io.write_json(smk.output.record, array_sweep.refused_record(fraction, resolution, cell,
+                                                                throat, reason))
+    sys.exit(0)
+fem = array_sweep.fem_point(io.read_json(smk.input.fem), fraction)
+log.info("%s: narrowest gap %.1f lattice spacings at %d across; sound speed from the Stokes "
+         "FEM's peak speed %.4g m/s", cell.name, throat, resolution, fem["peak_speed"])
+try:
+    record, _, _, history, _, _ = run_cell(
+        cell, resolution, p.fluid, p.sph, p.body_force, p.run_control, p.averaging,
+        p.profile_points, p.profile_snapshots, log, velocity_scale=fem["peak_speed"])
+except (SimulationDiverged, NotSteady) as err:
+    log.error("%s", err)
+    sys.exit(1)
+record.update(solid_fraction=fraction, narrowest_gap_spacings=throat,
+              scheme_name=p.scheme_name, threads=threads)
+io.write_json(smk.output.record, record)   # last: the record marks the job complete
