@@ -66,8 +66,6 @@ sph:
     viscous: 0.15                # dt <= viscous h^2 / nu [1], (0, 1]
     viscous_implicit: 0.5        # in its place with implicit_viscosity: the bound of the
                                  # solve's Jacobi sweeps [1], (0, 2]; see D48
-    viscous_implicit_solid: 0.3  # viscous_implicit in a scene with solid particles, whose
-                                 # no-slip velocities the solve lags [1], (0, 2]; see D49
     force: 0.25                  # dt <= force sqrt(h / |b|) [1], (0, 1]
   guard:                         # divergence guard; see D19
     check_every: 10              # steps between checks [steps], >= 1

@@ -241,12 +241,14 @@ def _solid_values(particles, n, fluid, eos, domain, lists, solid_particles, surf
 
 
 @njit(cache=True)
-def _implicit_viscosity(total_u, particles, n, lists, implicit):
+def _implicit_viscosity(total_u, particles, n, fluid, domain, lists, terms):
     """The implicit viscous correction of the step's velocity (sphcore.viscosity), and the
     new sum of u_x [m/s]; total_u when the run takes the explicit step (not active)."""
+    implicit = terms.implicit_viscosity
     if not implicit.active:
         return total_u
-    return implicit_viscous_correction(particles, n, lists, implicit)
+    return implicit_viscous_correction(particles, n, fluid, domain, lists, implicit,
+                                       terms.solid_particles, terms.surface_no_slip)
 
 
 @njit(cache=True)
@@ -305,7 +307,7 @@ def advance(n_steps, dt, particles, n, fluid, eos, domain, lists, terms, guard, 
                 return Chunk(STATUS_NEIGHBOUR_OVERFLOW, step + 1, largest_dev, rebuilds, -1, 0.0)
         evaluate_rates(particles, n, fluid, eos, domain, lists, terms)
         total_u = _implicit_viscosity(_correct(particles, n, dt, continuity_density),
-                                      particles, n, lists, terms.implicit_viscosity)
+                                      particles, n, fluid, domain, lists, terms)
         sum_mean_u += total_u / n
         if (step + 1) % guard.check_every == 0 or step == n_steps - 1:
             status, dev, culprit = guard_check(particles, n, eos.rest_density, guard, domain)

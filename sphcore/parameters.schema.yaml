@@ -129,8 +129,6 @@ $defs:
                     description: "viscous criterion dt <= viscous h^2 / nu"}
           viscous_implicit: {type: number, exclusiveMinimum: 0, maximum: 2, default: 0.5, unit: "1",
                              description: "with implicit_viscosity, the criterion dt <= viscous_implicit h^2 / nu in place of viscous: the bound of its solve's fixed number of Jacobi sweeps"}
-          viscous_implicit_solid: {type: number, exclusiveMinimum: 0, maximum: 2, default: 0.3, unit: "1",
-                                   description: "viscous_implicit in a scene with solid particles, whose no-slip velocities the solve takes from the previous evaluation (explicitly)"}
           force: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.25, unit: "1",
                   description: "body-force criterion dt <= force sqrt(h / |b|)"}
       guard:
@@ -160,7 +158,7 @@ $defs:
           wall_repulsion: {required: [enabled, strength, cutoff_ratio, p1, p2]}
           no_slip: {required: [mode, max_ratio, min_distance]}
           time_step: {required: [mode, fixed, max_factor, allow_unstable, cfl, viscous,
-                                 viscous_implicit, viscous_implicit_solid, force]}
+                                 viscous_implicit, force]}
           guard: {required: [check_every, max_density_deviation, max_mach]}
 
   run_control:

@@ -123,7 +123,6 @@ class Scheme:
     time_step_cfl: float
     time_step_viscous: float
     time_step_viscous_implicit: float
-    time_step_viscous_implicit_solid: float
     time_step_force: float
     guard_check_every: int                  # [steps]
     guard_max_density_deviation: float
@@ -241,7 +240,7 @@ def choose_time_step(scene, scheme, sound_speed, sample_interval):
     limits = time_step_limits(h, sound_speed, scene.velocity_scale, scheme.viscosity,
                               math.hypot(*scene.body_force), scheme.time_step_cfl,
                               scheme.time_step_viscous, scheme.time_step_force,
-                              implicit_bound(scene, scheme)
+                              scheme.time_step_viscous_implicit
                               if scheme.implicit_viscosity else None)
     binding = binding_limits(scheme, limits)
     if scheme.time_step_mode == "fixed":
@@ -274,16 +273,6 @@ def choose_time_step(scene, scheme, sound_speed, sample_interval):
 def _dividing_step(sample_interval, limit):
     """The largest step [s] at most ``limit`` [s] that divides the sample interval."""
     return sample_interval / math.ceil(sample_interval / limit - 1e-9)
-
-
-def implicit_bound(scene, scheme):
-    """The implicit viscous step's Fourier bound [1] on a scene: ``viscous_implicit``, or
-    ``viscous_implicit_solid`` with solid particles, whose no-slip velocities the solve takes
-    from the last rate evaluation (an explicit coupling: a cylinder cell at 128 across
-    diverged at a Fourier number of 0.48, docs/decisions.md D49)."""
-    if scene.n_solid > 0:
-        return scheme.time_step_viscous_implicit_solid
-    return scheme.time_step_viscous_implicit
 
 
 def binding_limits(scheme, limits):
@@ -406,7 +395,8 @@ class Solver:
                              bool(scene.wall_top))
         implicit = viscosity.allocate(
             implicit_viscosity_used(scheme, self.dt, self.dt_limits),
-            scheme.implicit_viscosity_sweeps, self.dt, scene.n_fluid, self.lists.pairs.shape[1])
+            scheme.implicit_viscosity_sweeps, self.dt, scene.n_fluid, scene.n_solid,
+            self.lists.pairs.shape[1])
         self.terms = scheme_terms(scene, scheme, self.sound_speed, p0, implicit)
         self.guard = Guard(int(scheme.guard_check_every),
                            float(scheme.guard_max_density_deviation),

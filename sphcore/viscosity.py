@@ -9,8 +9,12 @@ instead gives v^{n+1} = v_T + dt/2 L (v^{n+1} - v*), L the Morris operator
 > 0, frozen at the predicted state. So the correction e = v^{n+1} - v* solves
     (1 + dt/2 D_i) e_i - dt/2 sum_j c_ij s_j e_j = (v_T - v*)_i,     D_i = sum_j c_ij,
 with s_j = 1 for a fluid partner, -1 for a mirror image across a wall (its ghost velocity
-2 U - u is minus the partner's in the difference e), and e_j = 0 for a solid particle
-(its boundary value is lagged). Solved exactly, on v' = -lambda v this step multiplies v by
+2 U - u is minus the partner's in the difference e), and for a solid particle w its no-slip
+velocity's change, e_w = -r_w sum_f W_wf e_f / sum_f W_wf over its fluid neighbours f, r_w
+the linear extrapolation ratio of :func:`sphcore.boundaries.linear_no_slip` (the quadratic
+no-slip's bounded correction is left out of the solve). With e_w = 0 instead (the boundary
+value lagged, explicit) cells diverged at Fourier numbers of 0.30-0.48 (D49). Solved
+exactly, on v' = -lambda v this step multiplies v by
 (2 - z) / (2 + z), z = lambda dt: the Crank-Nicolson factor, stable for every dt. The
 system is diagonally dominant (|off-diagonal| = dt/2 D_i against 1 + dt/2 D_i), so Jacobi
 sweeps from e = v_T - v* converge at the rate (dt/2 D) / (1 + dt/2 D) per sweep; with a
@@ -24,7 +28,10 @@ from typing import NamedTuple
 import numpy as np
 from numba import get_thread_id, njit, prange
 
-from .kernel import PAIR_LOOP_FASTMATH
+import math
+
+from .kernel import PAIR_LOOP_FASTMATH, norm_2d, w_dw_quintic
+from .neighbours import min_image
 
 
 class ImplicitViscosity(NamedTuple):
@@ -45,19 +52,74 @@ class ImplicitViscosity(NamedTuple):
     correction: np.ndarray           # (n_fluid, 2) e [m/s], the current iterate
     correction_next: np.ndarray      # (n_fluid, 2) [m/s], the next one
     right_side: np.ndarray           # (n_fluid, 2) v_T - v* [m/s]
+    solid_weight: np.ndarray         # (n_solid, width) -r_w W_wf / sum W of lists.pairs [1]
+    solid_correction: np.ndarray     # (n_solid, 2) e_w [m/s] of the current iterate
 
 
-def allocate(active, sweeps, dt, n_fluid, width):
+def allocate(active, sweeps, dt, n_fluid, n_solid, width):
     """Zeroed :class:`ImplicitViscosity` for ``sweeps`` Jacobi sweeps at time step dt [s]
-    for n_fluid fluid particles and lists of ``width``; an inactive one holds 1-row arrays
-    that nothing writes."""
+    for n_fluid fluid and n_solid solid particles and lists of ``width``; an inactive one
+    holds 1-row arrays that nothing writes."""
     if not active:
-        n_fluid = width = 1
+        n_fluid = n_solid = width = 1
+    n_solid = max(n_solid, 1)
     return ImplicitViscosity(
         active=bool(active), sweeps=int(sweeps), half_dt=float(0.5 * dt),
         pair_coefficient=np.zeros((n_fluid, width)), side_coefficient=np.zeros((n_fluid, width)),
         diagonal=np.zeros(n_fluid), correction=np.zeros((n_fluid, 2)),
-        correction_next=np.zeros((n_fluid, 2)), right_side=np.zeros((n_fluid, 2)))
+        correction_next=np.zeros((n_fluid, 2)), right_side=np.zeros((n_fluid, 2)),
+        solid_weight=np.zeros((n_solid, width)), solid_correction=np.zeros((n_solid, 2)))
+
+
+@njit(cache=True, fastmath=PAIR_LOOP_FASTMATH)
+def _solid_weights(particles, n_fluid, fluid, domain, lists, implicit, surface):
+    """Fill implicit.solid_weight[w - n_fluid, k] = -r_w W_wf / sum_f W_wf for each fluid
+    neighbour f = lists.pairs[w, k] of each solid particle w: the no-slip's linear map from
+    the fluid's velocity change to the solid's (r_w = 1 for Adami's no-slip, ``surface``
+    None). Serial: the solid particles are few beside the fluid."""
+    pos = particles.position
+    inv_h = 1.0 / fluid.smoothing_length
+    norm = norm_2d(fluid.smoothing_length)
+    weight = implicit.solid_weight
+    for w in range(n_fluid, pos.shape[0]):
+        row = w - n_fluid
+        total = distance = 0.0
+        for k in range(lists.pair_count[w]):
+            f = lists.pairs[w, k]
+            weight[row, k] = 0.0
+            if f >= n_fluid:
+                continue
+            dx = min_image(pos[w, 0] - pos[f, 0], domain.lx, domain.periodic_x)
+            dy = min_image(pos[w, 1] - pos[f, 1], domain.ly, domain.periodic_y)
+            wgt, _ = w_dw_quintic(math.sqrt(dx * dx + dy * dy), inv_h, norm)
+            weight[row, k] = wgt
+            total += wgt
+            if surface is not None:
+                distance += wgt * surface.fluid_distance[f]
+        if total <= 0.0:
+            continue                  # no fluid neighbour: its velocity stays 0
+        ratio = 1.0
+        if surface is not None:
+            ratio = min(surface.solid_depth[row] * total / distance, surface.max_ratio)
+        scale = -ratio / total
+        for k in range(lists.pair_count[w]):
+            weight[row, k] *= scale
+
+
+@njit(cache=True)
+def _solid_corrections(n_fluid, n_solid, lists, implicit, current):
+    """e_w [m/s] of each solid particle from the fluid iterate ``current``."""
+    weight, out = implicit.solid_weight, implicit.solid_correction
+    for row in range(n_solid):
+        w = n_fluid + row
+        ex = ey = 0.0
+        for k in range(lists.pair_count[w]):
+            f = lists.pairs[w, k]
+            if f < n_fluid:
+                ex += weight[row, k] * current[f, 0]
+                ey += weight[row, k] * current[f, 1]
+        out[row, 0] = ex
+        out[row, 1] = ey
 
 
 @njit(cache=True, parallel=True, fastmath=PAIR_LOOP_FASTMATH)
@@ -70,6 +132,7 @@ def _sweep(lists, implicit, current, following, first):
     nbr, side, scratch = lists.pairs, lists.side, lists.scatter
     pair_c, side_c, diagonal = (implicit.pair_coefficient, implicit.side_coefficient,
                                 implicit.diagonal)
+    solid_e = implicit.solid_correction
     n_fluid = lists.side_count.shape[0]
     for i in prange(n_fluid):
         thread = get_thread_id()
@@ -94,7 +157,10 @@ def _sweep(lists, implicit, current, following, first):
                 # a mirror image: its ghost velocity 2 U - u differs by -e from the partner's
                 sx -= c * current[j, 0]
                 sy -= c * current[j, 1]
-            # a solid particle's boundary value is lagged: e_j = 0
+            else:
+                # a solid particle: its no-slip velocity follows the fluid's
+                sx += c * solid_e[j - n_fluid, 0]
+                sy += c * solid_e[j - n_fluid, 1]
         scratch[thread, i, 0] += sx
         scratch[thread, i, 1] += sy
         scratch[thread, i, 2] += total
@@ -148,13 +214,21 @@ def _apply(particles, n, implicit, correction):
 
 
 @njit(cache=True)
-def implicit_viscous_correction(particles, n, lists, implicit):
+def implicit_viscous_correction(particles, n, fluid, domain, lists, implicit, solids,
+                                surface):
     """Replace the n fluid particles' explicit trapezoidal velocity by the implicit one
     (module docstring), after ``implicit.sweeps`` Jacobi sweeps with the coefficients that
-    the step's rate pass stored (``rates.fluid_rates``); return the sum of u_x [m/s]."""
+    the step's rate pass stored (``rates.fluid_rates``); ``solids`` (None in a scene
+    without solid particles) and ``surface`` as in :class:`sphcore.state.Terms`. Returns
+    the sum of u_x [m/s]."""
     _right_side(particles, n, implicit)
+    n_solid = particles.position.shape[0] - n
+    if solids is not None:
+        _solid_weights(particles, n, fluid, domain, lists, implicit, surface)
     current, following = implicit.correction, implicit.correction_next
     for sweep in range(implicit.sweeps):
+        if solids is not None:
+            _solid_corrections(n, n_solid, lists, implicit, current)
         _sweep(lists, implicit, current, following, sweep == 0)
         current, following = following, current
     return _apply(particles, n, implicit, current)

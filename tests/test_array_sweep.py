@@ -45,18 +45,19 @@ def test_a_sweep_fraction_outside_the_fem_sweep_is_a_config_error(config):
 
 
 def test_inertia_lowers_the_fem_permeability_of_a_dilute_array(config):
-    # Navier-Stokes against Stokes at the cells' body force, coarsest level; measured on
-    # level 0: c = 0.1 -1.2% at Re 3.2 (the study's level 2 gives the same to 0.01 points)
+    # Navier-Stokes against Stokes at the cells' body force, on the coarsest level (863
+    # DOFs), measured: drag 24.844 against Sangani & Acrivos' 24.83, inertia -2.12% at a pore
+    # Reynolds number of 5.75 (12 Picard iterations), peak speed 1.92 x u_intrinsic
     from femref.cells import square_array_sweep
 
     fem = config["fem"]
     row, = square_array_sweep([0.1], fem, config["fluid"], 0, config["cells"]["size"],
                               body_force=config["cells"]["body_force"],
                               navier_stokes=fem["navier_stokes"])
-    assert row["drag"] == pytest.approx(24.83, rel=5e-3)      # Sangani & Acrivos
-    assert -0.03 < row["inertia_rel_diff"] < -0.005
+    assert row["drag"] == pytest.approx(24.83, rel=2e-3)      # Sangani & Acrivos
+    assert -0.026 < row["inertia_rel_diff"] < -0.016
     u_intrinsic = row["k_darcy"] * row["body_force"] / (1e-6 * 0.9)
-    assert 1.2 * u_intrinsic < row["peak_speed"] < 5.0 * u_intrinsic
+    assert 1.5 * u_intrinsic < row["peak_speed"] < 2.5 * u_intrinsic
     assert math.isclose(row["reynolds"], u_intrinsic * row["narrowest_gap"] / 1e-6, rel_tol=1e-6)
 
 

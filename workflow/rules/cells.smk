@@ -112,7 +112,9 @@ rule compare_cell:
         "../envs/study.yaml"
     params:
         resolution=CELL_SPH["resolution"],
-        code=source_fingerprint(Path(workflow.basedir) / "porescale", only=("ladder.py",)),
+        code=source_fingerprint(
+            Path(workflow.basedir) / "porescale", only=("ladder.py",)
+        ),
     script:
         "../scripts/compare_cell.py"
 
@@ -165,6 +167,7 @@ rule cells_figure:
 
 # SPH on the square cylinder arrays of the FEM's Sangani-Acrivos sweep, against FEM with and
 # without inertia (D50): the default run's rungs, and every rung in target sph_sweep
+
 
 wildcard_constraints:
     fraction=r"[0-9.]+",
@@ -223,7 +226,8 @@ rule compare_square_array_sph:
         "../envs/study.yaml"
     params:
         code=source_fingerprint(
-            Path(workflow.basedir) / "porescale", only=("array_sweep.py", "ladder.py", "plots.py")
+            Path(workflow.basedir) / "porescale",
+            only=("array_sweep.py", "ladder.py", "plots.py"),
         ),
     script:
         "../scripts/compare_square_array_sph.py"

@@ -61,7 +61,9 @@ rule summary:
         square_array_sph="results/cells/square_array_sph.json",
         # every rung, once target sph_sweep has built it
         square_array_sph_full=lambda w: [
-            p for p in ["results/cells/square_array_sph_full.json"] if os.path.exists(p)
+            p
+            for p in ["results/cells/square_array_sph_full.json"]
+            if os.path.exists(p)
         ],
         media=expand("results/media/{medium}.json", medium=MEDIA),
         fem_channel="results/fem/channel_check.json",
