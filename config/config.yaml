@@ -244,7 +244,7 @@ stability:
   required_margin: 1.5
   # the stable region the last full study measured, in those numbers [1], > 0 each
   # (force_number may be added); rule stability_region records whether it still holds
-  measured_region: {courant: 1.193, fourier: 0.2397, compressibility: 0.0327}
+  measured_region: {courant: 1.499, fourier: 0.2397, compressibility: 0.0327}
   sweeps:                        # the values each channel sweep runs
     time_step_factor: [0.25, 0.5, 1.0, 1.6, 2.0, 2.5, 3.0]   # x the automatic dt [1], > 0
     mach: [0.01, 0.03, 0.1, 0.2, 0.3, 0.5]   # V / c_s, V the peak velocity [1], (0, 1]
@@ -342,4 +342,9 @@ targets:
                                  # tested with at least 3 forces [1], (0, 1)
   paper_k_factor: 10.0           # largest ratio of a medium's k to the paper's, either way
                                  # (the geometries differ) [1], >= 1
+  sweep_difference: 1.0e-2       # largest |k_SPH / k_FEM - 1| against the FEM with inertia
+                                 # on the square-array sweep at cells.sph.resolution, at the
+                                 # points whose narrowest gap is at least
+                                 # sweep_min_gap_spacings there [1], (0, 1)
+  sweep_min_gap_spacings: 8.0    # [spacings], > 0
   study_wall_time: 600.0         # the whole study, first job start to last job end [s], > 0

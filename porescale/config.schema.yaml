@@ -375,7 +375,7 @@ properties:
         additionalProperties: false
         required: [courant, fourier, compressibility]
         properties:
-          courant: {$ref: "#/$defs/positive", default: 1.193, unit: "1",
+          courant: {$ref: "#/$defs/positive", default: 1.499, unit: "1",
                     description: "Courant number (c_s + V) dt / h up to which the scheme was measured stable"}
           fourier: {$ref: "#/$defs/positive", default: 0.2397, unit: "1",
                     description: "Fourier number nu dt / h^2 up to which the scheme was measured stable"}
@@ -567,7 +567,7 @@ properties:
     type: object
     additionalProperties: false
     required: [paper_channel_error, channel_error, cell_difference, media_difference, darcy_r2,
-               paper_k_factor, study_wall_time]
+               paper_k_factor, sweep_difference, sweep_min_gap_spacings, study_wall_time]
     properties:
       paper_channel_error: {$ref: "#/$defs/fraction", default: 1.0e-2, unit: "1",
                             description: "the paper's claim for its channel profiles: largest max-norm error of the paper's scheme at every output time and steady"}
@@ -581,5 +581,9 @@ properties:
                  description: "least R^2 of the mean velocity against the body force (tested with at least 3 body forces)"}
       paper_k_factor: {type: number, minimum: 1, default: 10.0, unit: "1",
                        description: "largest ratio between a medium's k and the paper's, either way (an order of magnitude: the geometries differ)"}
+      sweep_difference: {$ref: "#/$defs/fraction", default: 1.0e-2, unit: "1",
+                         description: "largest |k_SPH / k_FEM - 1| against the FEM with inertia on the square-array sweep at cells.sph.resolution, at the points whose narrowest gap is at least sweep_min_gap_spacings there"}
+      sweep_min_gap_spacings: {$ref: "#/$defs/positive", default: 8.0, unit: "spacings",
+                               description: "narrowest gap in lattice spacings from which a sweep point counts for sweep_difference"}
       study_wall_time: {$ref: "#/$defs/positive", default: 600.0, unit: "s",
                         description: "wall time of the whole study, first job start to last job end"}

@@ -162,6 +162,21 @@ def claims(summary, config):
             "ours": f"{pct(worst[0], 2)} largest difference ({worst[1]})",
             "target": f"&le; {pct(t['cell_difference'], 1)}, k and both profiles",
             "met": worst[0] <= t["cell_difference"], "section": "cells"})
+    sweep = [r for r in summary.get("cells", {}).get("square_array_sph", [])
+             if r["resolution"] == config["cells"]["sph"]["resolution"] and not r["refused"]
+             and r["narrowest_gap_spacings"] >= t["sweep_min_gap_spacings"]]
+    if sweep:
+        worst = max(sweep, key=lambda r: abs(r["k_rel_diff_navier_stokes"]))
+        rows.append({
+            "claim": "SPH agrees with FEM across porosities (square arrays; not in the paper)",
+            "paper": "-",
+            "ours": f"{pct(abs(worst['k_rel_diff_navier_stokes']), 2)} largest difference "
+                    f"against FEM with inertia (solid fraction {worst['solid_fraction']:g}, "
+                    f"{worst['resolution']} across)",
+            "target": f"&le; {pct(t['sweep_difference'], 1)} where the narrowest gap is at "
+                      f"least {t['sweep_min_gap_spacings']:g} spacings",
+            "met": abs(worst["k_rel_diff_navier_stokes"]) <= t["sweep_difference"],
+            "section": "square_array_sph"})
     media = summary.get("media", {})
     fits = [(m["sph"]["r2"], name, len(m["body_forces"])) for name, m in media.items()]
     if fits:
@@ -422,8 +437,8 @@ def fem_cells_section(summary, config, figures):
 def ladder_words(fit):
     """(observed order, extrapolated k, error estimate, against the FEM with inertia) of an
     SPH ladder (porescale.ladder.extrapolate), or why it is not extrapolated."""
-    if fit is None:
-        return ["-", "fewer than three rungs", "-", "-"]
+    if fit is None or fit["error_estimate"] is None:
+        return ["-", html.escape(fit["reason"]) if fit else "fewer than three rungs", "-", "-"]
     if not fit["asymptotic"]:
         return ["-", "not asymptotic: " + html.escape(fit["reason"]),
                 num(fit["error_estimate"], 3), "-"]

@@ -7,7 +7,7 @@ import math
 import pytest
 
 from porescale import array_sweep
-from porescale.config import ConfigError, validate
+from porescale.config import ConfigError, scheme as scheme_config, validate
 
 FEM = {"points": [
     {"solid_fraction": 0.1, "k_darcy": 4.0e-8, "k_navier_stokes": 3.9e-8,
@@ -81,3 +81,33 @@ def test_the_sph_ladder_extrapolates_only_where_it_is_asymptotic():
     assert not noise["asymptotic"] and "noise" in noise["reason"]
     with pytest.raises(ValueError, match="one ratio"):
         extrapolate([32, 64, 100], exact, [1e-4] * 3)
+
+
+def test_a_coarse_sweep_point_agrees_with_the_fem_with_inertia(config):
+    # the fast check of the sweep (results/cells/square_array_sph.json): c = 0.2 at 24
+    # across (narrowest gap 12 spacings), the study's run control and averaging, against
+    # the coarsest FEM level. Measured: k_SPH / k_FEM - 1 = -0.12% against the FEM with
+    # inertia, -0.59% against Stokes (inertia -0.47%), standard error 0.20%. The bound leaves
+    # room for the ~1% run-to-run spread of a coarse run (the steady stop moves with noise)
+    import logging
+
+    from femref.cells import square_array_sweep
+    from porescale import params
+    from porescale.averaging import run_cell
+
+    fem = config["fem"]
+    row, = square_array_sweep([0.2], fem, config["fluid"], 0, config["cells"]["size"],
+                              body_force=config["cells"]["body_force"],
+                              navier_stokes=fem["navier_stokes"])
+    cells = config["cells"]
+    record = run_cell(array_sweep.point_cell(0.2, cells["size"]), 24, config["fluid"],
+                      scheme_config(config, config["study_scheme"]), cells["body_force"],
+                      params.run_control_with(config, cells["sph"]["run_control"]),
+                      params.averaging(cells["sph"]), 51, cells["sph"]["profile_snapshots"],
+                      logging.getLogger("test"), velocity_scale=row["peak_speed"])[0]
+    fem_record = {"points": [row]}
+    sph = {**record, "solid_fraction": 0.2, "resolution": 24}
+    compared, = array_sweep.comparison(fem_record, [sph])
+    assert abs(compared["k_rel_diff_navier_stokes"]) < 0.012
+    assert -0.007 < compared["inertia_rel_diff"] < -0.003
+    assert compared["standard_error"] < 0.005
