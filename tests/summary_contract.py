@@ -34,7 +34,8 @@ def assert_summary_contract(s):
         assert {"solid_fraction", "resolution", "k_darcy", "k_rel_diff_stokes",
                 "k_rel_diff_navier_stokes"} <= set(e)
         if not e["refused"]:
-            assert e["k_rel_diff_stokes"] > e["k_rel_diff_navier_stokes"]   # inertia lowers k
+            # inertia lowers the FEM's k, so SPH lies further above it
+            assert e["k_rel_diff_navier_stokes"] >= e["k_rel_diff_stokes"]
     for name, k_paper in (("berea", 2.74e-11), ("random", 4.64e-10)):
         m = s["media"][name]
         assert m["percolates"] and m["k_paper"] == k_paper
@@ -55,7 +56,9 @@ def assert_summary_contract(s):
     assert any(lbl.startswith("cylinder cell") for lbl in labels)
     assert any(lbl.startswith("media") for lbl in labels)
     for d in region["defaults"]:
-        assert set(d["numbers"]) == set(region["region"])
+        # a scene that takes the viscous term implicitly has no Fourier bound (D48)
+        assert set(d["numbers"]) <= set(region["region"])
+        assert set(region["region"]) - set(d["numbers"]) <= {"fourier"}
     # the one JIT compile, apart from the runs; the cells' averaging and its precision
     assert s["sph_jit"]["compile_s"] > 0.0 and set(s["sph_jit"]["per_scheme_s"])
     for cell in ("square", "cylinder"):

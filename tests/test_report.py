@@ -78,9 +78,9 @@ def check_first_section(page, summary_data):
         assert caption.strip(), "a table without its caption"
     assert "m&sup2;" in claims[0] and "(SPH - FEM) / FEM" in claims[0]
     names = [_text(r[0]) for r in geometries[2]]
-    assert names == list(summary_data["cells"]) + [readme.LABELS["media"][m]
-                                                   for m in summary_data["media"]]
-    for row, (name, cell) in zip(geometries[2], summary_data["cells"].items()):
+    cells = summary.regular_cells(summary_data)
+    assert names == list(cells) + [readme.LABELS["media"][m] for m in summary_data["media"]]
+    for row, (name, cell) in zip(geometries[2], cells.items()):
         assert _text(row[6]) == f"{100 * cell['k_rel_diff']:+.2f}%"
         assert _text(row[9]) in (report.MET, report.MISSED)
     # the stage times: every stage of the study, with its job seconds from the summary
