@@ -158,6 +158,14 @@ def hydrostatic_pressure(sums, eos):
 
 
 @njit(cache=True, inline="always")
+def extrapolation_ratio(depth, weight, distance, max_ratio):
+    """d_w / d_f of the linear no-slip, capped at max_ratio: depth d_w [m] of the solid
+    particle, and d_f = distance / weight [m] the Shepard mean distance of its fluid
+    neighbours from the surface (sums of W d_f and of W)."""
+    return min(depth * weight / distance, max_ratio)
+
+
+@njit(cache=True, inline="always")
 def linear_no_slip(sums, solid_index, surface):
     """Solid velocity [m/s] from the fluid's Shepard mean v~ = sum W v_f / sum W.
 
@@ -169,8 +177,8 @@ def linear_no_slip(sums, solid_index, surface):
     distance. ``solid_index``: the particle's index among the solid particles."""
     ratio = 1.0
     if surface is not None:
-        ratio = min(surface.solid_depth[solid_index] * sums.weight / sums.distance,
-                    surface.max_ratio)
+        ratio = extrapolation_ratio(surface.solid_depth[solid_index], sums.weight,
+                                    sums.distance, surface.max_ratio)
     return -ratio * sums.u / sums.weight, -ratio * sums.v / sums.weight
 
 

@@ -23,13 +23,13 @@ about 0.7 for the stiffest modes (one sweep, D48), hence the time-step criterion
 ``time_step.viscous_implicit`` in place of the explicit ``viscous`` one.
 """
 
+import math
 from typing import NamedTuple
 
 import numpy as np
 from numba import get_thread_id, njit, prange
 
-import math
-
+from .boundaries import extrapolation_ratio
 from .kernel import PAIR_LOOP_FASTMATH, norm_2d, w_dw_quintic
 from .neighbours import min_image
 
@@ -100,7 +100,8 @@ def _solid_weights(particles, n_fluid, fluid, domain, lists, implicit, surface):
             continue                  # no fluid neighbour: its velocity stays 0
         ratio = 1.0
         if surface is not None:
-            ratio = min(surface.solid_depth[row] * total / distance, surface.max_ratio)
+            ratio = extrapolation_ratio(surface.solid_depth[row], total, distance,
+                                        surface.max_ratio)
         scale = -ratio / total
         for k in range(lists.pair_count[w]):
             weight[row, k] *= scale
