@@ -108,3 +108,27 @@ def test_the_transport_velocity_does_not_depend_on_the_time_steps_cfl(config):
         sph, {"time_step": {"cfl": cfl}})), control) for cfl in (0.3, 0.39)]
     assert solvers[1].dt > 1.2 * solvers[0].dt
     assert solvers[1].terms.transport_velocity == solvers[0].terms.transport_velocity > 0.0
+
+
+def test_the_solve_takes_the_no_slip_of_solid_particles_implicitly(config):
+    # the cylinder cell at 32 across with nu 30x and b 30x the study's (the same velocity
+    # scale): its step is at the implicit bound, a Fourier number of 0.50 (Courant 0.45),
+    # where cells at 128 across diverged with the study's fluid. Measured over 1,500 steps
+    # from rest: largest density
+    # deviation 0.94% with the no-slip map in the solve; with the solid velocities held
+    # fixed in it (e_w = 0) the run diverged at step 40 (density guard)
+    from porescale.config import regular_cell
+    from porescale.params import cell_geometry
+    from sphcore.porous import porous_cell
+    from sphcore.simulation import Control, Scheme, Solver
+
+    nu = 3.0e-5
+    fluid = dict(config["fluid"], kinematic_viscosity=nu)
+    scheme = Scheme.from_config(fluid, scheme_config(config, config["study_scheme"]))
+    cell = regular_cell(cell_geometry(config, "cylinder"), "cylinder")
+    scene = porous_cell(cell, 32, 0.2 * nu / 1.0e-6, nu, scheme.smoothing_length_ratio)
+    solver = Solver(scene, scheme, Control(stop="steps", steps=1500, sample_interval=0.01))
+    h = scheme.smoothing_length_ratio * scene.spacing
+    assert solver.implicit_viscosity and nu * solver.dt / h**2 > 0.45
+    result = solver.run()
+    assert result.steps == 1500 and result.max_density_deviation < 0.015
