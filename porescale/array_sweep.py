@@ -1,6 +1,6 @@
 """SPH on the square cylinder arrays of the FEM's Sangani-Acrivos sweep (fem.square_array):
-the points' cells, SPH against FEM at each point with and without inertia, and each
-point's resolution ladder (D50).
+SPH against FEM at each point with and without inertia, and each point's
+resolution ladder (D50).
 
 A point is the cylinder of solid fraction c centred in the periodic cell of side L
 (:func:`porescale.geometry.cylinder_for_solid_fraction`), driven by the cells' body force.
@@ -8,7 +8,6 @@ A point is the cylinder of solid fraction c centred in the periodic cell of side
 
 import math
 
-from .geometry import cylinder_for_solid_fraction
 from .ladder import extrapolate
 
 # the keys of each entry of results/summary.json's cells.square_array_sph (SUMMARY.md),
@@ -29,11 +28,6 @@ def fem_point(fem_record, solid_fraction):
     raise ValueError(f"cells.square_array_sph.solid_fractions: {solid_fraction:g} is not "
                      f"allowed; allowed: the FEM sweep's fem.square_array.solid_fractions "
                      f"({solved})")
-
-
-def point_cell(solid_fraction, cell_size):
-    """The periodic cell of one sweep point [m]."""
-    return cylinder_for_solid_fraction(solid_fraction, cell_size)
 
 
 def refused_record(solid_fraction, resolution, cell, throat, reason):

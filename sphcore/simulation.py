@@ -263,8 +263,7 @@ def choose_time_step(scene, scheme, sound_speed, sample_interval):
         return dt, limits
     dt = _dividing_step(sample_interval, min(binding.values()))
     if scheme.implicit_viscosity:
-        explicit = _dividing_step(sample_interval, min(v for k, v in limits.items()
-                                                       if k != "viscous_implicit"))
+        explicit = _dividing_step(sample_interval, min(explicit_limits(limits).values()))
         if dt < scheme.implicit_viscosity_min_step_ratio * explicit:
             return explicit, limits    # the implicit step would not pay for its cost
     return dt, limits
@@ -273,6 +272,11 @@ def choose_time_step(scene, scheme, sound_speed, sample_interval):
 def _dividing_step(sample_interval, limit):
     """The largest step [s] at most ``limit`` [s] that divides the sample interval."""
     return sample_interval / math.ceil(sample_interval / limit - 1e-9)
+
+
+def explicit_limits(limits):
+    """The limits [s] of the explicit step: all but the implicit viscous bound."""
+    return {k: v for k, v in limits.items() if k != "viscous_implicit"}
 
 
 def binding_limits(scheme, limits):
@@ -463,7 +467,7 @@ class Solver:
     def _log_start(self):
         limits = self.dt_limits
         kept = (binding_limits(self.scheme, limits) if self.implicit_viscosity
-                else {k: v for k, v in limits.items() if k != "viscous_implicit"})
+                else explicit_limits(limits))
         binding = (min(kept, key=kept.get) if self.scheme.time_step_mode == "auto"
                    else "fixed")
         if self.implicit_viscosity:

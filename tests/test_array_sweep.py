@@ -8,6 +8,7 @@ import pytest
 
 from porescale import array_sweep
 from porescale.config import ConfigError, scheme as scheme_config, validate
+from porescale.geometry import cylinder_for_solid_fraction
 
 FEM = {"points": [
     {"solid_fraction": 0.1, "k_darcy": 4.0e-8, "k_navier_stokes": 3.9e-8,
@@ -19,7 +20,7 @@ FEM = {"points": [
 def test_the_comparison_takes_each_difference_against_its_own_fem():
     run = {"solid_fraction": 0.1, "resolution": 32, "porosity": 0.9, "k_darcy": 3.95e-8,
            "standard_error": 1e-3, "steps": 100, "wall_s": 1.0, "narrowest_gap_spacings": 20.0}
-    cell = array_sweep.point_cell(0.6, 1e-3)
+    cell = cylinder_for_solid_fraction(0.6, 1e-3)
     refused = array_sweep.refused_record(0.6, 32, cell, 3.0, "narrowest gap 3.00 spacings")
     rows = array_sweep.comparison(FEM, [refused, run])
     assert [(r["solid_fraction"], r["resolution"]) for r in rows] == [(0.1, 32), (0.6, 32)]
@@ -100,7 +101,7 @@ def test_a_coarse_sweep_point_agrees_with_the_fem_with_inertia(config):
                               body_force=config["cells"]["body_force"],
                               navier_stokes=fem["navier_stokes"])
     cells = config["cells"]
-    record = run_cell(array_sweep.point_cell(0.2, cells["size"]), 24, config["fluid"],
+    record = run_cell(cylinder_for_solid_fraction(0.2, cells["size"]), 24, config["fluid"],
                       scheme_config(config, config["study_scheme"]), cells["body_force"],
                       params.run_control_with(config, cells["sph"]["run_control"]),
                       params.averaging(cells["sph"]), 51, cells["sph"]["profile_snapshots"],

@@ -5,6 +5,7 @@ import sys
 
 from porescale import array_sweep, io, jobs, media
 from porescale.averaging import run_cell
+from porescale.geometry import cylinder_for_solid_fraction
 from sphcore.simulation import NotSteady, SimulationDiverged
 
 smk = snakemake  # noqa: F821
@@ -12,7 +13,7 @@ log = jobs.setup_logging(smk.log[0])
 threads = jobs.set_threads(smk.threads)
 p = smk.params
 fraction, resolution = float(smk.wildcards.fraction), int(smk.wildcards.resolution)
-cell = array_sweep.point_cell(fraction, p.cell_size)
+cell = cylinder_for_solid_fraction(fraction, p.cell_size)
 throat = media.throat_width(~media.lattice_raster(cell, resolution))
 if throat < p.min_throat_spacings:
     reason = (f"narrowest gap {throat:.2f} lattice spacings at {resolution} across, below "
