@@ -19,6 +19,30 @@ include: "workflow/rules/stability.smk"
 include: "workflow/rules/report.smk"
 
 
+# Comparisons, fits, figures, the summary and the report take seconds each: on a cluster they
+# run on the submitting host; every solve and geometry job is submitted with its request.
+localrules:
+    compare_cell,
+    cells_figure,
+    compare_square_array_sph,
+    compare_square_array_sph_full,
+    fem_figures,
+    darcy_fit,
+    media_figure,
+    validation_convergence,
+    validation_figure,
+    convergence_figure,
+    runtime_vs_error,
+    peers_figure,
+    stability_channel,
+    stability_cell,
+    stability_figure,
+    stability_cell_figure,
+    stability_long_run,
+    summary,
+    report,
+
+
 rule all:
     default_target: True
     input:

@@ -348,3 +348,13 @@ targets:
                                  # sweep_min_gap_spacings there [1], (0, 1)
   sweep_min_gap_spacings: 8.0    # [spacings], > 0
   study_wall_time: 600.0         # the whole study, first job start to last job end [s], > 0
+
+cluster:
+  # what a job's request (its rule's threads and resources) must cover of its measured use,
+  # checked by python -m porescale.resources and the tests against a run's benchmark files
+  request_margins:
+    memory_factor: 1.5           # mem_mb >= memory_factor x the measured peak memory [1], >= 1
+    memory_overhead_mb: 300.0    # plus the Snakemake job step that a cluster job runs the
+                                 # rule in (about 130-145 MB measured under SLURM) [MB], >= 0
+    runtime_factor: 3.0          # runtime >= runtime_factor x the measured wall time: a node
+                                 # or an hour slower than the measuring run [1], >= 1

@@ -8,7 +8,7 @@ description: configuration of the SPH-vs-FEM pore-scale study (SI units)
 type: object
 additionalProperties: false
 required: [fluid, sph, run_control, schemes, study_scheme, validation, benchmark, cells, fem,
-           stability, media, targets]
+           stability, media, targets, cluster]
 
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
@@ -587,3 +587,21 @@ properties:
                                description: "narrowest gap in lattice spacings from which a sweep point counts for sweep_difference"}
       study_wall_time: {$ref: "#/$defs/positive", default: 600.0, unit: "s",
                         description: "wall time of the whole study, first job start to last job end"}
+  cluster:
+    description: "what a job's resource request must cover of its measured use (porescale.resources)"
+    type: object
+    additionalProperties: false
+    required: [request_margins]
+    properties:
+      request_margins:
+        description: "margins of a job's request (its rule's threads and resources) over the use measured in a run's benchmark files"
+        type: object
+        additionalProperties: false
+        required: [memory_factor, memory_overhead_mb, runtime_factor]
+        properties:
+          memory_factor: {type: number, minimum: 1, default: 1.5, unit: "1",
+                          description: "mem_mb covers this factor times the job's measured peak memory"}
+          memory_overhead_mb: {$ref: "#/$defs/nonnegative", default: 300.0, unit: "MB",
+                               description: "plus this: the Snakemake job step that a cluster job runs the rule in"}
+          runtime_factor: {type: number, minimum: 1, default: 3.0, unit: "1",
+                           description: "runtime covers this factor times the job's measured wall time (a slower node or hour)"}

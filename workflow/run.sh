@@ -2,6 +2,7 @@
 # The study's two entry points (README.md):
 #   bash workflow/run.sh reproduce [snakemake args]   build the whole study and its report
 #   bash workflow/run.sh test [pytest args]           run the test suite
+#   bash workflow/run.sh setup                        only create or update .venv
 # Both create the virtual environment .venv if it is missing and (re)install the project and
 # its pinned dependencies whenever pyproject.toml changed since the last install.
 set -euo pipefail
@@ -36,8 +37,10 @@ case "$command" in
   test)
     exec python -m pytest "$@"
     ;;
+  setup)
+    ;;
   *)
-    echo "usage: bash workflow/run.sh reproduce [snakemake args] | test [pytest args]" >&2
+    echo "usage: bash workflow/run.sh reproduce [snakemake args] | test [pytest args] | setup" >&2
     exit 2
     ;;
 esac

@@ -1,8 +1,9 @@
-# Run the study on a SLURM cluster (Snakemake >= 8):
-#   pip install snakemake-executor-plugin-slurm
-#   snakemake --profile profiles/slurm
+# Run the study on a SLURM cluster (README.md, "On a SLURM cluster"):
+#   .venv/bin/python -m pip install -e '.[slurm]'
+#   .venv/bin/snakemake --profile profiles/slurm
 # Each job is submitted with the threads, mem_mb and runtime (minutes) its rule declares.
-# Adjust the account and partition to your site.
+# Fill in the account and partition of your site (workflow/cluster/local-slurm.sh's
+# one-node cluster: study and local).
 executor: slurm
 jobs: 50
 latency-wait: 60

@@ -46,8 +46,14 @@ rule fem_channel_check:
         "results/fem/channel_check.json",
     log:
         "results/logs/fem/channel_check.log",
+    benchmark:
+        "results/benchmarks/fem/channel_check.tsv"
     conda:
         "../envs/study.yaml"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     params:
         width=VAL["width"],
         fluid=config["fluid"],

@@ -103,7 +103,7 @@ rule fem_medium:
         "../envs/study.yaml"
     threads: 1
     resources:
-        mem_mb=4000,
+        mem_mb=5000,
         runtime=20,
     params:
         fem=MED["fem"],

@@ -208,7 +208,7 @@ rule stability_region:
         "../envs/study.yaml"
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=1500,
         runtime=5,
     params:
         # the default scenes are every stage's: their settings are what is checked
