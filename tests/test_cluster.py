@@ -186,9 +186,10 @@ def test_requests_cover_the_measured_use_on_the_cluster(cluster_study, config):
     assert not short, short
 
 
-def test_requests_cover_the_local_runs_benchmarks(cluster_study, config):
-    """The same check from the benchmark files, as porescale.resources makes it for any run."""
-    work = cluster_study[0]
+def test_requests_cover_the_local_runs_benchmarks(test_yaml_study, config):
+    """The same check from the local run's benchmark files, as porescale.resources makes it
+    for any run."""
+    work = test_yaml_study[0]
     jobs = resources.planned_jobs(resources.dry_run(work, ROOT / "Snakefile",
                                                     [str(ROOT / "config" / "test.yaml")]))
     use = resources.measured_use(work)

@@ -9,6 +9,11 @@ jobs: 50
 latency-wait: 60
 retries: 1
 rerun-incomplete: true
+# job states from squeue: sacct reports a cancelled job as "CANCELLED by <uid>", which the
+# executor (2.4-2.8) does not take for a failure, so it would wait for that job forever.
+# squeue needs the site's MinJobAge >= 120 s (SLURM's default: 300); below that the
+# executor falls back to sacct.
+slurm-status-command: squeue
 printshellcmds: true
 default-resources:
   slurm_account: "your_account"
