@@ -601,7 +601,7 @@ properties:
         properties:
           memory_factor: {type: number, minimum: 1, default: 1.5, unit: "1",
                           description: "mem_mb covers this factor times the job's measured peak memory"}
-          memory_overhead_mb: {$ref: "#/$defs/nonnegative", default: 300.0, unit: "MB",
+          memory_overhead_mb: {$ref: "#/$defs/nonnegative", default: 300.0, unit: "MiB",
                                description: "plus this: the Snakemake job step that a cluster job runs the rule in"}
           runtime_factor: {type: number, minimum: 1, default: 3.0, unit: "1",
                            description: "runtime covers this factor times the job's measured wall time (a slower node or hour)"}

@@ -2,9 +2,9 @@
 
 A cluster kills a job that outgrows its memory request or its time limit, and queues a job
 that asks for far more than it needs behind others. The requests come from each rule's
-``threads`` and ``resources`` (``mem_mb`` in MB, ``runtime`` in minutes), which Snakemake's
-dry run prints job by job; the use comes from the jobs' ``benchmark:`` files of a run
-(``s``: wall time [s], ``max_rss``: peak resident memory [MB]).
+``threads`` and ``resources`` (``mem_mb`` in MiB as SLURM reads it, ``runtime`` in minutes),
+which Snakemake's dry run prints job by job; the use comes from the jobs' ``benchmark:``
+files of a run (``s``: wall time [s], ``max_rss``: peak resident memory [MiB]).
 
     python -m porescale.resources [--directory DIR] [--configfile FILE ...]
 
@@ -25,20 +25,21 @@ from pathlib import Path
 
 import yaml
 
-_JOB_START = re.compile(r"^(local)?rule (\w+):$")
+_JOB_START = re.compile(r"^(?:local)?rule (\w+):$")
 _FIELD = re.compile(r"^\s+(\w+): (.*)$")
 
 
 def planned_jobs(dry_run: str) -> list[dict]:
     """The jobs of a ``snakemake --dry-run --printshellcmds`` output, in its order: for each,
     ``rule``, ``benchmark`` (path of its benchmark file, or None), ``wildcards`` (text),
-    ``threads``, ``mem_mb`` [MB] and ``runtime`` [min] (None where not requested)."""
+    ``threads``, ``mem_mb`` [MiB] and ``runtime`` [min] (None where not requested). A dry run
+    does not mark the Snakefile's local rules (:func:`local_rules` names them)."""
     jobs, job = [], None
     for line in dry_run.splitlines():
         start = _JOB_START.match(line)
         if start:
-            job = {"rule": start.group(2), "local": bool(start.group(1)), "benchmark": None,
-                   "wildcards": "", "threads": 1, "mem_mb": None, "runtime": None}
+            job = {"rule": start.group(1), "benchmark": None, "wildcards": "", "threads": 1,
+                   "mem_mb": None, "runtime": None}
             jobs.append(job)
             continue
         field = _FIELD.match(line) if job is not None else None
@@ -67,8 +68,9 @@ def local_rules(snakefile: Path) -> list[str]:
 
 
 def measured_use(directory: Path) -> dict[str, dict]:
-    """Wall time ``s`` [s] and peak memory ``max_rss`` [MB] of every benchmark file under
-    ``directory/results/benchmarks``, by its path relative to ``directory``."""
+    """Wall time ``s`` [s] and peak memory ``max_rss`` [MiB] of every benchmark file under
+    ``directory/results/benchmarks``, by its path relative to ``directory``. A job that ended
+    before Snakemake's first memory sample has ``max_rss`` None."""
     use = {}
     for path in sorted((Path(directory) / "results" / "benchmarks").rglob("*.tsv")):
         with open(path, newline="") as handle:
@@ -76,26 +78,29 @@ def measured_use(directory: Path) -> dict[str, dict]:
         if not rows:
             continue
         # a benchmark with repeats has one row per repeat: the largest is the request's bound
+        peaks = [float(row["max_rss"]) for row in rows if row["max_rss"] not in ("-", "NA", "")]
         use[str(path.relative_to(directory))] = {
             "s": max(float(row["s"]) for row in rows),
-            "max_rss": max(float(row["max_rss"]) for row in rows if row["max_rss"] != "-"),
+            "max_rss": max(peaks) if peaks else None,
         }
     return use
 
 
 def save_use(use: dict[str, dict], path: Path) -> None:
-    """Write a run's measured use as CSV (benchmark, s [s], max_rss [MB])."""
+    """Write a run's measured use as CSV (benchmark, s [s], max_rss [MiB], empty if none)."""
     with open(path, "w", newline="") as handle:
         writer = csv.writer(handle)
         writer.writerow(["benchmark", "s", "max_rss"])
         for benchmark, measurement in sorted(use.items()):
-            writer.writerow([benchmark, measurement["s"], measurement["max_rss"]])
+            peak = measurement["max_rss"]
+            writer.writerow([benchmark, measurement["s"], "" if peak is None else peak])
 
 
 def load_use(path: Path) -> dict[str, dict]:
     """A measured use written by ``save_use``."""
     with open(path, newline="") as handle:
-        return {row["benchmark"]: {"s": float(row["s"]), "max_rss": float(row["max_rss"])}
+        return {row["benchmark"]: {"s": float(row["s"]),
+                                   "max_rss": float(row["max_rss"]) if row["max_rss"] else None}
                 for row in csv.DictReader(handle)}
 
 
@@ -104,10 +109,10 @@ def request_shortfalls(jobs: list[dict], use: dict[str, dict], margins: dict) ->
     memory ``mem_mb >= memory_factor * max_rss + memory_overhead_mb`` (the overhead is what
     the cluster adds to the job's own processes: the Snakemake job step), and time
     ``60 * runtime >= runtime_factor * s``. A job that declares no request, or has no
-    measurement, is named too."""
+    measurement, is named too; one without a benchmark file (a local rule) is not checked."""
     shortfalls = []
     for job in jobs:
-        if job["local"] or job["benchmark"] is None:
+        if job["benchmark"] is None:
             continue
         label = f"{job['rule']} ({job['benchmark']})"
         measurement = use.get(job["benchmark"])
@@ -117,13 +122,17 @@ def request_shortfalls(jobs: list[dict], use: dict[str, dict], margins: dict) ->
         if job["mem_mb"] is None or job["runtime"] is None:
             shortfalls.append(f"{label}: declares no mem_mb or runtime")
             continue
+        if measurement["max_rss"] is None:
+            shortfalls.append(f"{label}: no memory measurement (the job ended before the "
+                              "first sample)")
+            continue
         memory_needed = (margins["memory_factor"] * measurement["max_rss"]
                          + margins["memory_overhead_mb"])
         if job["mem_mb"] < memory_needed:
             shortfalls.append(
-                f"{label}: mem_mb = {job['mem_mb']} MB < {memory_needed:.0f} MB "
-                f"({margins['memory_factor']} x the measured peak {measurement['max_rss']:.0f} MB"
-                f" + {margins['memory_overhead_mb']} MB)")
+                f"{label}: mem_mb = {job['mem_mb']} MiB < {memory_needed:.0f} MiB "
+                f"({margins['memory_factor']} x the measured peak {measurement['max_rss']:.0f} "
+                f"MiB + {margins['memory_overhead_mb']} MiB)")
         time_needed = margins["runtime_factor"] * measurement["s"]
         if 60 * job["runtime"] < time_needed:
             shortfalls.append(
@@ -133,10 +142,11 @@ def request_shortfalls(jobs: list[dict], use: dict[str, dict], margins: dict) ->
 
 
 def dry_run(directory: Path, snakefile: Path, configfiles: list[str]) -> str:
-    """Snakemake's dry run of every job (``--forceall``) of the workflow in ``directory``."""
+    """Snakemake's dry run of every job (``--forceall``) of the workflow in ``directory``,
+    with this machine's cores (a rule's threads show capped at them)."""
     command = [sys.executable, "-m", "snakemake", "--snakefile", str(snakefile),
                "--directory", str(directory), "--dry-run", "--forceall",
-               "--printshellcmds", "--cores", "2"]
+               "--printshellcmds", "--cores", "all"]
     if configfiles:
         command += ["--configfile", *configfiles]
     out = subprocess.run(command, capture_output=True, text=True, check=False)
@@ -165,13 +175,14 @@ def main(argv=None) -> int:
     use = measured_use(args.directory)
     if args.save:
         save_use(use, args.save)
-    print(f"{'rule':32s} {'thr':>3s} {'mem_mb':>7s} {'peak MB':>8s} {'runtime':>8s} "
+    print(f"{'rule':32s} {'thr':>3s} {'mem_mb':>7s} {'peak MiB':>8s} {'runtime':>8s} "
           f"{'used s':>7s}  benchmark")
     for job in jobs:
         if job["benchmark"] is None:
             continue
         measurement = use.get(job["benchmark"], {})
-        peak = f"{measurement['max_rss']:.0f}" if measurement else "-"
+        peak = (f"{measurement['max_rss']:.0f}"
+                if measurement and measurement["max_rss"] is not None else "-")
         seconds = f"{measurement['s']:.0f}" if measurement else "-"
         print(f"{job['rule']:32s} {job['threads']:3d} {job['mem_mb'] or '-':>7} {peak:>8s} "
               f"{job['runtime'] or '-':>8} {seconds:>7s}  {job['benchmark']}")

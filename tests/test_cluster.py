@@ -42,16 +42,23 @@ def _slurm_missing():
         if shutil.which(command) is None:
             return f"{command} not found (start a cluster: bash workflow/cluster/local-slurm.sh start)"
     for command in (["sinfo", "-h"], ["sacct", "-n", "-X", "-S", "now-1hours"]):
-        out = subprocess.run(command, capture_output=True, text=True, timeout=60)
+        try:
+            out = subprocess.run(command, capture_output=True, text=True, timeout=60)
+        except (subprocess.TimeoutExpired, OSError) as err:
+            return f"`{' '.join(command)}` did not answer: {err}"
         if out.returncode != 0:
             return (f"`{' '.join(command)}` failed: {out.stderr.strip()[:200]} "
                     "(start a cluster: bash workflow/cluster/local-slurm.sh start)")
     return None
 
 
-_MISSING = _slurm_missing()
-if _MISSING:
-    pytestmark.append(pytest.mark.skip(reason=f"no SLURM cluster answers: {_MISSING}"))
+@pytest.fixture(scope="module", autouse=True)
+def slurm_answers():
+    """Skip the module, with the reason, where no SLURM cluster answers (probed only when a
+    cluster test is selected: the default run never calls SLURM)."""
+    missing = _slurm_missing()
+    if missing:
+        pytest.skip(f"no SLURM cluster answers: {missing}")
 
 
 @pytest.fixture(scope="module")
@@ -99,7 +106,7 @@ def _sacct(job_ids):
 
 
 def _megabytes(amount):
-    """sacct's memory field ('4000M', '143592K', '1.5G') in MB."""
+    """sacct's memory field ('4000M', '143592K', '1.5G') in MiB (SLURM's M)."""
     scale = {"K": 1 / 1024, "M": 1.0, "G": 1024.0, "T": 1024.0 ** 2}
     amount = amount.rstrip("nc")  # per node / per CPU suffix of ReqMem
     if amount and amount[-1] in scale:
@@ -177,12 +184,13 @@ def test_requests_cover_the_measured_use_on_the_cluster(cluster_study, config):
     margin, wall time under its limit with the runtime margin."""
     margins = config["cluster"]["request_margins"]
     jobs = _sacct([slurm_id for _, slurm_id, _ in _submitted(cluster_study[1])])
-    short = {}
+    assert len(jobs) > 50 and all(job["max_rss_mb"] > 0 for job in jobs.values())
+    short = []
     for jobid, job in jobs.items():
         if job["max_rss_mb"] * margins["memory_factor"] > job["req_mem_mb"]:
-            short[jobid] = ("memory", job)
+            short.append(("memory", jobid, job))
         if job["elapsed_s"] * margins["runtime_factor"] > job["timelimit_s"]:
-            short[jobid] = ("runtime", job)
+            short.append(("runtime", jobid, job))
     assert not short, short
 
 
@@ -193,7 +201,8 @@ def test_requests_cover_the_local_runs_benchmarks(test_yaml_study, config):
     jobs = resources.planned_jobs(resources.dry_run(work, ROOT / "Snakefile",
                                                     [str(ROOT / "config" / "test.yaml")]))
     use = resources.measured_use(work)
-    assert len(use) > 50
+    measured = [job for job in jobs if job["benchmark"]]
+    assert len(measured) > 50 and len(use) >= len(measured)
     assert resources.request_shortfalls(jobs, use, config["cluster"]["request_margins"]) == []
 
 

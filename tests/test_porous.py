@@ -413,3 +413,35 @@ def test_disordered_particles_do_not_raise_the_effective_viscosity(config):
     disordered = _shear_wave_viscosity(config, glass, n, side, 1e-3) / nu - 1.0
     assert -0.008 < on_lattice < -0.004           # the kernel's smoothing error, O((k h)^2)
     assert on_lattice - 0.005 < disordered < on_lattice
+
+
+def test_a_channel_between_solid_walls_has_the_straight_wall_error_of_d52(config):
+    """A full-width solid slab makes a plane channel with k = H^3 / (12 L): the solid
+    particles' no-slip on a straight wall, with nothing else. D52 measured the error as
+    1.0-1.26 / n^2 of k for a gap of n spacings (+1.88% at n = 8, standard error 0.03%)."""
+    import logging
+
+    from porescale import config as study_config
+    from porescale import params as job_params
+    from porescale.averaging import run_cell
+    from porescale.geometry import PeriodicCell, Rectangle
+
+    length, resolution = config["cells"]["size"], 16
+    slab = Rectangle(0.0, 0.25 * length, length, 0.75 * length)
+    # a shape spanning the period is refused by default (the fluid would not connect across
+    # y); here that is the point: the fluid is a channel in x
+    cell = PeriodicCell(length, length, (slab,), name="slab", check_shapes=False)
+    gap = length - (slab.y1 - slab.y0)
+    nu, body_force = config["fluid"]["kinematic_viscosity"], config["cells"]["body_force"]
+    cells_sph = config["cells"]["sph"]
+    record, *_ = run_cell(
+        cell, resolution, config["fluid"],
+        study_config.scheme(config, config["study_scheme"], "cell"), body_force,
+        job_params.run_control_with(config, cells_sph["run_control"]),
+        job_params.averaging(cells_sph), config["cells"]["profile_points"],
+        cells_sph["profile_snapshots"], logging.getLogger("slab"),
+        velocity_scale=body_force * gap ** 2 / (8 * nu))
+    spacings = gap / length * resolution
+    error = record["k_darcy"] / (gap ** 3 / (12 * length)) - 1
+    allowance = 3 * record["standard_error"]
+    assert 1.0 / spacings ** 2 - allowance <= error <= 1.26 / spacings ** 2 + allowance

@@ -34,7 +34,7 @@ rule sph_cell:
 Shell command: None
 
 [Thu Dec 17 19:51:01 2026]
-localrule all:
+rule all:
     input: results/summary.json
     jobid: 0
     resources: tmpdir=/tmp
@@ -53,7 +53,7 @@ def test_dry_run_parses_into_jobs_with_their_requests():
     assert (fem["threads"], fem["mem_mb"], fem["runtime"]) == (1, 4000, 20)
     assert fem["benchmark"] == "results/benchmarks/fem/square_lattice_n128.tsv"
     assert (sph["threads"], sph["mem_mb"], sph["runtime"]) == (2, 2000, 14)
-    assert target["local"] and target["benchmark"] is None
+    assert target["benchmark"] is None and target["mem_mb"] is None
 
 
 def test_shortfalls_name_the_job_the_request_and_the_measurement():
@@ -63,10 +63,14 @@ def test_shortfalls_name_the_job_the_request_and_the_measurement():
            "results/benchmarks/sph/cells/square_n64.tsv": {"s": 30.0, "max_rss": 250.0}}
     shortfalls = resources.request_shortfalls(jobs, use, margins)
     assert shortfalls == [
-        "fem_cell_lattice (results/benchmarks/fem/square_lattice_n128.tsv): mem_mb = 4000 MB"
-        " < 4200 MB (1.5 x the measured peak 2600 MB + 300.0 MB)",
+        "fem_cell_lattice (results/benchmarks/fem/square_lattice_n128.tsv): mem_mb = 4000 MiB"
+        " < 4200 MiB (1.5 x the measured peak 2600 MiB + 300.0 MiB)",
         "fem_cell_lattice (results/benchmarks/fem/square_lattice_n128.tsv): runtime = 20 min"
         " < 25.0 min (3.0 x the measured 500 s)"]
+    use["results/benchmarks/sph/cells/square_n64.tsv"]["max_rss"] = None
+    assert resources.request_shortfalls(jobs[1:], use, margins) == [
+        "sph_cell (results/benchmarks/sph/cells/square_n64.tsv): no memory measurement (the"
+        " job ended before the first sample)"]
     del use["results/benchmarks/sph/cells/square_n64.tsv"]
     assert resources.request_shortfalls(jobs[1:], use, margins) == [
         "sph_cell (results/benchmarks/sph/cells/square_n64.tsv): no measurement in the run's"
@@ -93,7 +97,12 @@ def test_measured_use_reads_benchmark_files(tmp_path):
     (bench / "square.tsv").write_text(
         "s\th:m:s\tmax_rss\tmax_vms\tmax_uss\tmax_pss\tio_in\tio_out\tmean_load\tcpu_time\n"
         "3.49\t0:00:03\t388.17\t1071.49\t343.57\t361.04\t0.00\t0.13\t71.45\t2.96\n")
+    # a job that ended before the first memory sample
+    (bench / "quick.tsv").write_text(
+        "s\th:m:s\tmax_rss\tmax_vms\tmax_uss\tmax_pss\tio_in\tio_out\tmean_load\tcpu_time\n"
+        "0.20\t0:00:00\tNA\tNA\tNA\tNA\tNA\tNA\t0.00\t0.10\n")
     use = resources.measured_use(tmp_path)
-    assert use == {"results/benchmarks/fem/square.tsv": {"s": 3.49, "max_rss": 388.17}}
+    assert use == {"results/benchmarks/fem/square.tsv": {"s": 3.49, "max_rss": 388.17},
+                   "results/benchmarks/fem/quick.tsv": {"s": 0.2, "max_rss": None}}
     resources.save_use(use, tmp_path / "use.csv")
     assert resources.load_use(tmp_path / "use.csv") == use

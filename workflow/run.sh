@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# The study's two entry points (README.md):
+# The study's entry points (README.md):
 #   bash workflow/run.sh reproduce [snakemake args]   build the whole study and its report
 #   bash workflow/run.sh test [pytest args]           run the test suite
 #   bash workflow/run.sh setup                        only create or update .venv
-# Both create the virtual environment .venv if it is missing and (re)install the project and
+# Each creates the virtual environment .venv if it is missing and (re)installs the project and
 # its pinned dependencies whenever pyproject.toml changed since the last install.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A one-node SLURM cluster on this machine, for trying the study's cluster route (README.md,
-# "Parallel and cluster runs") and for the end-to-end test `pytest -m cluster`.
+# "On a SLURM cluster") and for the end-to-end test `pytest -m cluster`.
 #
 #   bash workflow/cluster/local-slurm.sh start    install what is missing, start, wait until ready
 #   bash workflow/cluster/local-slurm.sh status   each daemon's process, the node's state, sacct
@@ -8,10 +8,13 @@
 #
 # The cluster: munge, MariaDB, slurmdbd, slurmctld and slurmd, with one node of this machine's
 # CPUs and memory (as `slurmd -C` reads them) in one partition, and accounting (sacct) on.
-# Every daemon listens on the loopback address only; nothing outside the machine is contacted
-# once the Debian packages are installed. All state (configuration, database, spool, logs and
-# process ids) lives in $LOCAL_SLURM_DIR (default /var/tmp/local-slurm) and survives a stop, so
-# the next start keeps the job history. Needs root (the packages, and slurmd runs as root).
+# Every daemon listens on the loopback address only. Only the installs reach out: the Debian
+# packages (apt) and, into the project's .venv, its `slurm` extra (PyPI). All state
+# (configuration, database, spool, logs and process ids) lives in $LOCAL_SLURM_DIR (default
+# /var/tmp/local-slurm) and survives a stop, so the next start keeps the job history; the one
+# file outside it is the link /etc/slurm/slurm.conf, made only where no such file exists and
+# removed by stop. Needs root (the packages, and slurmd runs as root); under sudo, the
+# invoking user gets an association too and owns what is installed into .venv.
 #
 # Environment (defaults): LOCAL_SLURM_DIR (/var/tmp/local-slurm), LOCAL_SLURM_ACCOUNT (study),
 # LOCAL_SLURM_PARTITION (local), LOCAL_SLURM_PORTS (6817: slurmctld, then slurmd, slurmdbd and
@@ -37,6 +40,9 @@ mysql_socket=$state/mysql/mysqld.sock
 system_conf=/etc/slurm/slurm.conf
 # the order in which the daemons start; stop goes the other way
 daemons=(munged mariadbd slurmdbd slurmctld slurmd)
+# the users whose jobs the accounting admits: root, and the user who ran sudo
+users=(root)
+if [ -n "${SUDO_USER:-}" ] && [ "$SUDO_USER" != root ]; then users+=("$SUDO_USER"); fi
 
 log() { echo "local-slurm: $*" >&2; }
 die() { log "error: $*"; exit 1; }
@@ -54,7 +60,8 @@ running() {  # running NAME: true if the daemon this script started is alive
   file=$(pidfile "$1")
   [ -f "$file" ] || return 1
   pid=$(cat "$file")
-  [ -n "$pid" ] && kill -0 "$pid" 2>/dev/null
+  # a pid file left by a crash or reboot may name a process that reused the id
+  [ -n "$pid" ] && [ "$(cat "/proc/$pid/comm" 2>/dev/null)" = "$1" ]
 }
 
 wait_for() {  # wait_for SECONDS WHAT COMMAND...: retry COMMAND once a second
@@ -130,9 +137,11 @@ SchedulerType=sched/backfill
 $node State=UNKNOWN
 PartitionName=$partition Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF
+  local password
+  password=$(cat "$state/mysql/slurm.password") && [ -n "$password" ] \
+    || die "no database password in $state/mysql/slurm.password"
   # slurmdbd refuses a configuration that others can read (it holds the database password)
-  umask 077
-  cat >"$etc/slurmdbd.conf" <<EOF
+  (umask 077; cat >"$etc/slurmdbd.conf" <<EOF
 # written by workflow/cluster/local-slurm.sh
 AuthType=auth/munge
 AuthInfo=socket=$munge_socket
@@ -146,10 +155,10 @@ StorageType=accounting_storage/mysql
 StorageHost=127.0.0.1
 StoragePort=$mysql_port
 StorageUser=slurm
-StoragePass=$(cat "$state/mysql/slurm.password")
+StoragePass=$password
 StorageLoc=slurm_acct_db
 EOF
-  umask 022
+  )
 }
 
 start_munge() {
@@ -200,14 +209,16 @@ start_slurm_daemon() {  # start_slurm_daemon NAME
 
 add_associations() {
   local sacctmgr=(env SLURM_CONF="$conf" sacctmgr -i -n -P) user
-  user=$(id -un)
-  # read whole answers first: grep -q on a pipe would cut sacctmgr off (and pipefail trips)
-  grep -qx "$cluster_name" <<<"$("${sacctmgr[@]}" show cluster format=cluster)" \
+  # whole answers first (grep -q on a pipe would cut sacctmgr off and trip pipefail);
+  # sacctmgr stores names in lower case
+  grep -qix "$cluster_name" <<<"$("${sacctmgr[@]}" show cluster format=cluster)" \
     || "${sacctmgr[@]}" add cluster "$cluster_name" >/dev/null
-  grep -qx "$account" <<<"$("${sacctmgr[@]}" show account format=account)" \
+  grep -qix "$account" <<<"$("${sacctmgr[@]}" show account format=account)" \
     || "${sacctmgr[@]}" add account "$account" Cluster="$cluster_name" Description="study jobs" >/dev/null
-  grep -qx "$account" <<<"$("${sacctmgr[@]}" show assoc format=account where user="$user")" \
-    || "${sacctmgr[@]}" add user "$user" Account="$account" Cluster="$cluster_name" >/dev/null
+  for user in "${users[@]}"; do
+    grep -qix "$account" <<<"$("${sacctmgr[@]}" show assoc format=account where user="$user")" \
+      || "${sacctmgr[@]}" add user "$user" Account="$account" Cluster="$cluster_name" >/dev/null
+  done
 }
 
 link_system_configuration() {
@@ -221,7 +232,8 @@ link_system_configuration() {
   touch "$state/run/linked-system-conf"
 }
 
-node_idle() { grep -qx idle <<<"$(SLURM_CONF=$conf sinfo -h -N -o %T)"; }
+# up and taking jobs (a restart may bring back jobs that were running: mixed or allocated)
+node_up() { grep -qxE 'idle|mixed|allocated' <<<"$(SLURM_CONF=$conf sinfo -h -N -o %T)"; }
 accounting_answers() { SLURM_CONF=$conf sacct -n -X -S now-1hours -o jobid >/dev/null; }
 
 install_plugin() {
@@ -230,12 +242,27 @@ install_plugin() {
      "$project/.venv/bin/python" -c 'import snakemake_executor_plugin_slurm' 2>/dev/null; then
     return 0
   fi
-  log "installing the project's slurm extra into $project/.venv"
-  (cd "$project" && bash workflow/run.sh setup && .venv/bin/python -m pip install --quiet -e '.[test,slurm]') \
+  log "installing the project's slurm extra into $project/.venv (PyPI)"
+  # as the checkout's owner, so that a later install without root can update .venv
+  local owner as_owner=()
+  owner=$(stat -c %U "$project")
+  if [ "$owner" != "$(id -un)" ]; then as_owner=(runuser -u "$owner" --); fi
+  (cd "$project" && "${as_owner[@]}" bash workflow/run.sh setup &&
+     "${as_owner[@]}" .venv/bin/python -m pip install --quiet -e '.[test,slurm]') \
     || die "could not install the slurm extra (pip install -e '.[test,slurm]')"
 }
 
+check_state_directory() {
+  # root keeps a key and the daemons' configuration here: refuse a directory others control
+  mkdir -p "$state"
+  [ -O "$state" ] || die "$state is not owned by $(id -un); remove it or set LOCAL_SLURM_DIR"
+  case $(stat -c %A "$state") in
+    ?????w????|????????w?) die "$state is writable by others; remove it or set LOCAL_SLURM_DIR" ;;
+  esac
+}
+
 start() {
+  check_state_directory
   mkdir -p "$state"/{etc,log,run,munge,mysql,spool/ctld,spool/d}
   chmod 755 "$state/munge"
   install_missing
@@ -248,7 +275,7 @@ start() {
   start_slurm_daemon slurmctld
   start_slurm_daemon slurmd
   link_system_configuration
-  wait_for 60 "the node (sinfo idle)" node_idle
+  wait_for 60 "the node (sinfo: idle)" node_up
   wait_for 30 "accounting (sacct)" accounting_answers
   install_plugin
   log "ready: partition '$partition', account '$account', configuration $conf"
@@ -256,13 +283,26 @@ start() {
 }
 
 stop() {
-  local index name file pid
+  local index name file pid jobs
+  # jobs first: their job steps (slurmstepd) would outlive slurmd
+  if running slurmctld; then
+    jobs=$(SLURM_CONF=$conf squeue -h -o %i 2>/dev/null || true)
+    if [ -n "$jobs" ]; then
+      log "cancelling the jobs still queued or running: $(echo $jobs)"
+      # shellcheck disable=SC2086
+      SLURM_CONF=$conf scancel $jobs || true
+      for _ in $(seq 30); do
+        [ -z "$(SLURM_CONF=$conf squeue -h -o %i 2>/dev/null)" ] && break
+        sleep 1
+      done
+    fi
+  fi
   for ((index = ${#daemons[@]} - 1; index >= 0; index--)); do
     name=${daemons[$index]}
     file=$(pidfile "$name")
     if running "$name"; then
       pid=$(cat "$file")
-      kill "$pid"
+      kill "$pid" 2>/dev/null || true
       for _ in $(seq 30); do kill -0 "$pid" 2>/dev/null || break; sleep 1; done
       if kill -0 "$pid" 2>/dev/null; then
         log "$name (pid $pid) did not stop in 30 s; killing it"
