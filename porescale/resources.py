@@ -4,7 +4,8 @@ A cluster kills a job that outgrows its memory request or its time limit, and qu
 that asks for far more than it needs behind others. The requests come from each rule's
 ``threads`` and ``resources`` (``mem_mb`` in MiB as SLURM reads it, ``runtime`` in minutes),
 which Snakemake's dry run prints job by job; the use comes from the jobs' ``benchmark:``
-files of a run (``s``: wall time [s], ``max_rss``: peak resident memory [MiB]).
+files of a run (``s``: wall time [s], ``max_rss``: peak resident memory [MiB], ``cpu_time``:
+CPU time [s], so ``cpu_time / s`` is the number of CPUs the job kept busy on average).
 
     python -m porescale.resources [--directory DIR] [--configfile FILE ...]
 
@@ -68,7 +69,8 @@ def local_rules(snakefile: Path) -> list[str]:
 
 
 def measured_use(directory: Path) -> dict[str, dict]:
-    """Wall time ``s`` [s] and peak memory ``max_rss`` [MiB] of every benchmark file under
+    """Wall time ``s`` [s], CPU time ``cpu_s`` [s] and peak memory ``max_rss`` [MiB] of every
+    benchmark file under
     ``directory/results/benchmarks``, by its path relative to ``directory``. A job that ended
     before Snakemake's first memory sample has ``max_rss`` None."""
     use = {}
@@ -79,27 +81,31 @@ def measured_use(directory: Path) -> dict[str, dict]:
             continue
         # a benchmark with repeats has one row per repeat: the largest is the request's bound
         peaks = [float(row["max_rss"]) for row in rows if row["max_rss"] not in ("-", "NA", "")]
+        slowest = max(rows, key=lambda row: float(row["s"]))
         use[str(path.relative_to(directory))] = {
-            "s": max(float(row["s"]) for row in rows),
+            "s": float(slowest["s"]),
+            "cpu_s": float(slowest["cpu_time"]),
             "max_rss": max(peaks) if peaks else None,
         }
     return use
 
 
 def save_use(use: dict[str, dict], path: Path) -> None:
-    """Write a run's measured use as CSV (benchmark, s [s], max_rss [MiB], empty if none)."""
+    """Write a run's measured use as CSV (benchmark, s [s], cpu_s [s], max_rss [MiB], empty
+    if none)."""
     with open(path, "w", newline="") as handle:
         writer = csv.writer(handle)
-        writer.writerow(["benchmark", "s", "max_rss"])
+        writer.writerow(["benchmark", "s", "cpu_s", "max_rss"])
         for benchmark, measurement in sorted(use.items()):
             peak = measurement["max_rss"]
-            writer.writerow([benchmark, measurement["s"], "" if peak is None else peak])
+            writer.writerow([benchmark, measurement["s"], measurement["cpu_s"],
+                             "" if peak is None else peak])
 
 
 def load_use(path: Path) -> dict[str, dict]:
     """A measured use written by ``save_use``."""
     with open(path, newline="") as handle:
-        return {row["benchmark"]: {"s": float(row["s"]),
+        return {row["benchmark"]: {"s": float(row["s"]), "cpu_s": float(row["cpu_s"]),
                                    "max_rss": float(row["max_rss"]) if row["max_rss"] else None}
                 for row in csv.DictReader(handle)}
 
@@ -108,7 +114,9 @@ def request_shortfalls(jobs: list[dict], use: dict[str, dict], margins: dict) ->
     """One line for every job whose request does not cover its measured use with the margins:
     memory ``mem_mb >= memory_factor * max_rss + memory_overhead_mb`` (the overhead is what
     the cluster adds to the job's own processes: the Snakemake job step), and time
-    ``60 * runtime >= runtime_factor * s``. A job that declares no request, or has no
+    ``60 * runtime >= runtime_factor * s``, and CPUs ``threads >= cpu_s / s`` (a job that
+    keeps more CPUs busy than it asks for slows the jobs beside it). A job that declares no
+    request, or has no
     measurement, is named too; one without a benchmark file (a local rule) is not checked."""
     shortfalls = []
     for job in jobs:
@@ -133,6 +141,10 @@ def request_shortfalls(jobs: list[dict], use: dict[str, dict], margins: dict) ->
                 f"{label}: mem_mb = {job['mem_mb']} MiB < {memory_needed:.0f} MiB "
                 f"({margins['memory_factor']} x the measured peak {measurement['max_rss']:.0f} "
                 f"MiB + {margins['memory_overhead_mb']} MiB)")
+        cpus_used = measurement["cpu_s"] / measurement["s"] if measurement["s"] > 0 else 0.0
+        if cpus_used > job["threads"]:
+            shortfalls.append(f"{label}: threads = {job['threads']} < {cpus_used:.2f} CPUs "
+                              "kept busy on average (cpu_time / s)")
         time_needed = margins["runtime_factor"] * measurement["s"]
         if 60 * job["runtime"] < time_needed:
             shortfalls.append(

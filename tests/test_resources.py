@@ -59,12 +59,16 @@ def test_dry_run_parses_into_jobs_with_their_requests():
 def test_shortfalls_name_the_job_the_request_and_the_measurement():
     jobs = resources.planned_jobs(DRY_RUN)
     margins = {"memory_factor": 1.5, "memory_overhead_mb": 300.0, "runtime_factor": 3.0}
-    use = {"results/benchmarks/fem/square_lattice_n128.tsv": {"s": 500.0, "max_rss": 2600.0},
-           "results/benchmarks/sph/cells/square_n64.tsv": {"s": 30.0, "max_rss": 250.0}}
+    use = {"results/benchmarks/fem/square_lattice_n128.tsv":
+           {"s": 500.0, "cpu_s": 1000.0, "max_rss": 2600.0},
+           "results/benchmarks/sph/cells/square_n64.tsv":
+           {"s": 30.0, "cpu_s": 55.0, "max_rss": 250.0}}
     shortfalls = resources.request_shortfalls(jobs, use, margins)
     assert shortfalls == [
         "fem_cell_lattice (results/benchmarks/fem/square_lattice_n128.tsv): mem_mb = 4000 MiB"
         " < 4200 MiB (1.5 x the measured peak 2600 MiB + 300.0 MiB)",
+        "fem_cell_lattice (results/benchmarks/fem/square_lattice_n128.tsv): threads = 1"
+        " < 2.00 CPUs kept busy on average (cpu_time / s)",
         "fem_cell_lattice (results/benchmarks/fem/square_lattice_n128.tsv): runtime = 20 min"
         " < 25.0 min (3.0 x the measured 500 s)"]
     use["results/benchmarks/sph/cells/square_n64.tsv"]["max_rss"] = None
@@ -102,7 +106,8 @@ def test_measured_use_reads_benchmark_files(tmp_path):
         "s\th:m:s\tmax_rss\tmax_vms\tmax_uss\tmax_pss\tio_in\tio_out\tmean_load\tcpu_time\n"
         "0.20\t0:00:00\tNA\tNA\tNA\tNA\tNA\tNA\t0.00\t0.10\n")
     use = resources.measured_use(tmp_path)
-    assert use == {"results/benchmarks/fem/square.tsv": {"s": 3.49, "max_rss": 388.17},
-                   "results/benchmarks/fem/quick.tsv": {"s": 0.2, "max_rss": None}}
+    assert use == {"results/benchmarks/fem/square.tsv":
+                   {"s": 3.49, "cpu_s": 2.96, "max_rss": 388.17},
+                   "results/benchmarks/fem/quick.tsv": {"s": 0.2, "cpu_s": 0.1, "max_rss": None}}
     resources.save_use(use, tmp_path / "use.csv")
     assert resources.load_use(tmp_path / "use.csv") == use
