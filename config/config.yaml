@@ -356,6 +356,6 @@ cluster:
     memory_factor: 1.5           # mem_mb (MiB, as SLURM reads it) >= memory_factor x the
                                  # measured peak memory [1], >= 1
     memory_overhead_mb: 300.0    # plus the Snakemake job step that a cluster job runs the
-                                 # rule in (131-144 MiB measured under SLURM) [MiB], >= 0
+                                 # rule in (128-141 MiB measured under SLURM) [MiB], >= 0
     runtime_factor: 3.0          # runtime >= runtime_factor x the measured wall time: a node
                                  # or an hour slower than the measuring run [1], >= 1

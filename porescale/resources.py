@@ -70,9 +70,9 @@ def local_rules(snakefile: Path) -> list[str]:
 
 def measured_use(directory: Path) -> dict[str, dict]:
     """Wall time ``s`` [s], CPU time ``cpu_s`` [s] and peak memory ``max_rss`` [MiB] of every
-    benchmark file under
-    ``directory/results/benchmarks``, by its path relative to ``directory``. A job that ended
-    before Snakemake's first memory sample has ``max_rss`` None."""
+    benchmark file under ``directory/results/benchmarks``, by its path relative to
+    ``directory``. A job that ended before Snakemake's first memory sample has ``max_rss``
+    None."""
     use = {}
     for path in sorted((Path(directory) / "results" / "benchmarks").rglob("*.tsv")):
         with open(path, newline="") as handle:
@@ -116,8 +116,8 @@ def request_shortfalls(jobs: list[dict], use: dict[str, dict], margins: dict) ->
     the cluster adds to the job's own processes: the Snakemake job step), and time
     ``60 * runtime >= runtime_factor * s``, and CPUs ``threads >= cpu_s / s`` (a job that
     keeps more CPUs busy than it asks for slows the jobs beside it). A job that declares no
-    request, or has no
-    measurement, is named too; one without a benchmark file (a local rule) is not checked."""
+    request, or has no measurement, is named too; one without a benchmark file (a local rule)
+    is not checked, nor the memory of one that ended before the first memory sample."""
     shortfalls = []
     for job in jobs:
         if job["benchmark"] is None:
@@ -130,16 +130,13 @@ def request_shortfalls(jobs: list[dict], use: dict[str, dict], margins: dict) ->
         if job["mem_mb"] is None or job["runtime"] is None:
             shortfalls.append(f"{label}: declares no mem_mb or runtime")
             continue
-        if measurement["max_rss"] is None:
-            shortfalls.append(f"{label}: no memory measurement (the job ended before the "
-                              "first sample)")
-            continue
-        memory_needed = (margins["memory_factor"] * measurement["max_rss"]
-                         + margins["memory_overhead_mb"])
-        if job["mem_mb"] < memory_needed:
+        peak = measurement["max_rss"]
+        memory_needed = (None if peak is None
+                         else margins["memory_factor"] * peak + margins["memory_overhead_mb"])
+        if memory_needed is not None and job["mem_mb"] < memory_needed:
             shortfalls.append(
                 f"{label}: mem_mb = {job['mem_mb']} MiB < {memory_needed:.0f} MiB "
-                f"({margins['memory_factor']} x the measured peak {measurement['max_rss']:.0f} "
+                f"({margins['memory_factor']} x the measured peak {peak:.0f} "
                 f"MiB + {margins['memory_overhead_mb']} MiB)")
         cpus_used = measurement["cpu_s"] / measurement["s"] if measurement["s"] > 0 else 0.0
         if cpus_used > job["threads"]:

@@ -71,10 +71,11 @@ def test_shortfalls_name_the_job_the_request_and_the_measurement():
         " < 2.00 CPUs kept busy on average (cpu_time / s)",
         "fem_cell_lattice (results/benchmarks/fem/square_lattice_n128.tsv): runtime = 20 min"
         " < 25.0 min (3.0 x the measured 500 s)"]
-    use["results/benchmarks/sph/cells/square_n64.tsv"]["max_rss"] = None
+    # no memory sample (a job of under a second): its time and CPUs are still checked
+    use["results/benchmarks/sph/cells/square_n64.tsv"].update(max_rss=None, s=300.0)
     assert resources.request_shortfalls(jobs[1:], use, margins) == [
-        "sph_cell (results/benchmarks/sph/cells/square_n64.tsv): no memory measurement (the"
-        " job ended before the first sample)"]
+        "sph_cell (results/benchmarks/sph/cells/square_n64.tsv): runtime = 14 min < 15.0 min"
+        " (3.0 x the measured 300 s)"]
     del use["results/benchmarks/sph/cells/square_n64.tsv"]
     assert resources.request_shortfalls(jobs[1:], use, margins) == [
         "sph_cell (results/benchmarks/sph/cells/square_n64.tsv): no measurement in the run's"
