@@ -76,13 +76,18 @@ def profile(tmp_path_factory):
     return directory
 
 
-def _snakemake(work, *args, configfiles=(ROOT / "config" / "test.yaml",), timeout=3600):
+def _command(work, *args, configfiles=(ROOT / "config" / "test.yaml",)):
+    """The snakemake command line of this checkout's workflow in ``work``."""
     command = [sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"),
                "--directory", str(work)]
     if configfiles:
         command += ["--configfile", *map(str, configfiles)]
-    return subprocess.run(command + list(args), capture_output=True, text=True,
-                          timeout=timeout)
+    return command + list(args)
+
+
+def _snakemake(work, *args, configfiles=(ROOT / "config" / "test.yaml",), timeout=3600):
+    return subprocess.run(_command(work, *args, configfiles=configfiles),
+                          capture_output=True, text=True, timeout=timeout)
 
 
 def _sacct(job_ids):
@@ -230,9 +235,9 @@ def test_a_failing_job_is_reported_with_its_log_and_leaves_no_output(profile, tm
 
 def test_a_cancelled_job_is_rerun_on_the_next_invocation(profile, tmp_path):
     # retries off, so that the cancelled job stays failed until the next invocation
-    command = [sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"),
-               "--directory", str(tmp_path), "--profile", str(profile), "--retries", "0",
-               LONG_JOB]
+    # the study's own config: its 80-across channel runs long enough to be cancelled mid-run
+    command = _command(tmp_path, "--profile", str(profile), "--retries", "0", LONG_JOB,
+                       configfiles=())
     log_path = tmp_path / "first.log"
     with open(log_path, "w") as log_file:
         first = subprocess.Popen(command, stdout=log_file, stderr=subprocess.STDOUT, text=True)
