@@ -14,6 +14,7 @@ include: "workflow/rules/validation.smk"
 include: "workflow/rules/fem.smk"
 include: "workflow/rules/cells.smk"
 include: "workflow/rules/media.smk"
+include: "workflow/rules/samples.smk"
 include: "workflow/rules/benchmark.smk"
 include: "workflow/rules/stability.smk"
 include: "workflow/rules/report.smk"
@@ -29,6 +30,9 @@ localrules:
     fem_figures,
     darcy_fit,
     media_figure,
+    sample_compare,
+    sample_figure,
+    sample_report,
     validation_convergence,
     validation_figure,
     convergence_figure,

@@ -327,6 +327,58 @@ media:
     refinement: 1.5              # element-size ratio of the disc medium's second level, whose
                                  # k is reported [1], > 1
 
+# Your own samples (porescale.samples; README "Your own sample"): a list of named entries,
+# each an image or a list of shapes, run through the FEM ladder and the SPH Darcy sweep and
+# compared. `snakemake samples` builds all, `snakemake sample_NAME` one. Keys of an entry:
+#   name            [a-z][a-z0-9_]*, used once
+#   image           path of the image (relative to the project root): .png, .tif/.tiff,
+#                   .vtk (legacy STRUCTURED_POINTS), .npy, or .raw with raw: {shape:
+#                   [rows, columns], dtype: uint8}; format: png|tiff|vtk|npy|raw overrides
+#                   the suffix
+#     pixel_size    side of one image pixel [m], > 0
+#     labels        {solid: value, pore: value} of a segmented image with exactly these
+#                   values; a two-valued image needs none (solid: bright or dark says which)
+#     threshold     gray value separating solid and pore of a grayscale image, or
+#     porosity      pore fraction the image is thresholded at [1], (0, 1)
+#     solid         bright (default) or dark: which phase is solid
+#     window        {origin: [column, row], size: [columns, rows]} [pixels], row 0 at y = 0
+#     smoothing_sigma  periodic Gaussian blur before thresholding [m], >= 0
+#   shapes          [{circle: [cx, cy, r]}, {rectangle: [x0, y0, x1, y1]}] [m], with
+#     cell          [lx, ly], the periodic cell [m]
+#   and any key of sample_defaults below, for this entry only.
+samples: []
+sample_defaults:
+  flow_direction: x              # direction of the body force and of k: x or y
+  body_forces: [0.2, 0.4]        # b of the Darcy sweep [N/kg], > 0, at least 1
+  # SPH particles across the cell in the flow direction [particles], 8-1024; the first runs
+  # the Darcy sweep, the others the first body force. An image is resampled to each.
+  sph_resolutions: [64]
+  # finer FEM levels beyond the first [levels], 2-4: an image's rasters 2x, 4x, ... the
+  # first SPH resolution (the smoothed field thresholded on each); shapes: mesh levels
+  # media.fem.refinement apart. Extrapolated (Richardson) from the last three
+  fem_rasters: 2
+  min_throat_spacings: 4.0       # narrowest throat allowed [lattice spacings], > 0
+  periodicity: mirror            # mirror: append the mirror image in x and y; periodic:
+                                 # refuse opposite edges that differ more than
+                                 # edge_mismatch_limit; wrap: take the image as periodic
+  edge_mismatch_limit: 2.0       # largest edge difference of a periodic image, over the
+                                 # mean difference of neighbouring columns (rows) [1], > 0
+  smoothing_sigma: 0.0           # [m], >= 0
+  solid: bright                  # bright or dark
+  reynolds_warning: 1.0          # pore Reynolds number u_intrinsic w / nu (w the narrowest
+                                 # throat) above which the log warns [1], > 0
+  reynolds_limit: 10.0           # pore Reynolds number above which a body force is refused
+                                 # [1], > 0
+  memory:                        # linear model of a job's peak memory, fitted to the
+                                 # study's benchmark files (D53)
+    base_mb: 250.0               # [MB], >= 0
+    sph_mb_per_point_image: 0.075    # per SPH lattice point of an image [MB], >= 0
+    sph_mb_per_point_shapes: 0.005   # per SPH lattice point of a shapes cell [MB], >= 0
+    fem_mb_per_surface_cell: 0.009   # per (cell area / finest surface element size^2)
+                                     # [MB], >= 0
+    limit_fraction: 0.8          # largest share of this machine's memory a job may need [1],
+                                 # (0, 1]
+
 # What the study counts as met: the report's first screen marks each claim of the paper and
 # each SPH-FEM difference against these (porescale.report.claims, .geometries). See D44.
 targets:

@@ -79,3 +79,45 @@ def disc_levels(geometry, fem_cfg, fluid, order, log=None):
             "dofs_coarse": coarse["dofs"], "u_superficial_per_force": fine["u_superficial"],
             "wall_s": fine["wall_s"], "ladder_wall_s": coarse["wall_s"] + fine["wall_s"],
             "force_balance_rel": fine["force_balance_rel"]}
+
+
+def shape_ladder(geometry, fem_cfg, fluid, order, levels=3, log=None):
+    """k of a medium of exact shapes on ``levels`` meshes, each media.fem.refinement finer
+    than the one before, extrapolated (Richardson); returns the record's FEM entries."""
+    ladder = [solve_medium(geometry, fem_cfg, fluid, order,
+                           refinement=fem_cfg["refinement"] ** k, log=log)
+              for k in range(levels)]
+    ks = [m["k_darcy"] for m in ladder]
+    mesh_order, k_ext, k_err = richardson(ks, fem_cfg["refinement"])
+    fine = ladder[-1]
+    if log:
+        log.info("%s: k on %d mesh levels = %s m^2; observed order %.2f, extrapolated %.6g "
+                 "m^2 (estimated error %.2g m^2)", geometry.name, levels,
+                 ", ".join(f"{k:.6g}" for k in ks), mesh_order, k_ext, k_err)
+    return {"k_darcy": k_ext, "k_ladder": ks, "ladder": [m["dofs"] for m in ladder],
+            "observed_order": mesh_order, "k_extrapolation_error": k_err,
+            "dofs": fine["dofs"], "k_level_rel_change": (ks[-1] - ks[-2]) / ks[-1],
+            "u_superficial_per_force": k_ext / fluid["kinematic_viscosity"],
+            "wall_s": sum(m["wall_s"] for m in ladder),
+            "force_balance_rel": fine["force_balance_rel"]}
+
+
+def navier_stokes_ratios(geometry, fem_cfg, fluid, order, body_forces, navier_stokes,
+                         spacing=None, log=None):
+    """k with inertia over k of Stokes on one mesh (media.fem's, capped by the pixel
+    ``spacing``), at each body force [N/kg]: [{body_force, k_ratio, picard_iterations,
+    wall_s}]. The ratio is a property of the flow, not of the mesh, to the mesh's accuracy,
+    so it carries over to the extrapolated Stokes k."""
+    sizes = medium_mesh_sizes(fem_cfg, spacing)
+    out = []
+    for b in body_forces:
+        m, _ = solve_level(geometry, sizes, fem_cfg, fluid, b, order,
+                           navier_stokes=navier_stokes)
+        ratio = m["k_navier_stokes"] / m["k_darcy"]
+        out.append({"body_force": float(b), "k_ratio": ratio, "dofs": m["dofs"],
+                    "picard_iterations": m["picard_iterations"],
+                    "wall_s": m["wall_s"] + m["navier_stokes_s"]})
+        if log:
+            log.info("%s: b = %g N/kg: k_NS / k_Stokes = %.6f (%d Picard iterations, %d DOFs)",
+                     geometry.name, b, ratio, m["picard_iterations"], m["dofs"])
+    return out

@@ -18,6 +18,8 @@ import jsonschema
 import yaml
 
 SCHEMA_PATH = Path(__file__).with_name("config.schema.yaml")
+# what relative paths of the configuration (images) are relative to
+PROJECT_ROOT = Path(__file__).resolve().parent.parent
 # the solver's parameters (fluid, sph, run_control) with their defaults, units, descriptions
 # (found without importing sphcore, which would load Numba)
 SOLVER_SCHEMA_PATH = Path(importlib.util.find_spec("sphcore").origin).with_name(
@@ -289,6 +291,9 @@ def _semantic_problems(config):
             problems.append(f"media.check_resolutions contains {r}, which is not allowed; "
                             f"allowed: values of media.berea.fem_rasters "
                             f"{med['berea']['fem_rasters']} (the Berea rasters that exist)")
+    if config.get("samples"):
+        from .samples import entry_problems
+        problems.extend(entry_problems(config, root=PROJECT_ROOT))
     rep = config["sph"]["wall_repulsion"]
     if rep["p1"] <= rep["p2"]:
         problems.append(f"sph.wall_repulsion.p1 = {rep['p1']} is not allowed; allowed: "

@@ -562,6 +562,142 @@ properties:
                         description: "element size at pixel corners of the image medium (at most 1/10 pixel)"}
           refinement: {type: number, exclusiveMinimum: 1, default: 1.5, unit: "1",
                        description: "element-size ratio of the second level of the disc medium (its k is reported)"}
+  samples:
+    type: array
+    default: []
+    unit: "-"
+    description: "the user's own samples (porescale.samples): named image or shapes entries, each compared SPH against FEM; see the comment above samples in config.yaml"
+    items:
+      description: "one sample: an image or a list of shapes, with any sample_defaults key for this entry only"
+      type: object
+      additionalProperties: false
+      required: [name]
+      properties:
+          name: {type: string, pattern: "^[a-z][a-z0-9_]*$", unit: "-",
+                 description: "the sample's name: lower-case letters, digits and _, starting with a letter; used once"}
+          image: {type: string, minLength: 1, unit: "-",
+                  description: "path of the image, relative to the project root (.png, .tif, .tiff, .vtk, .npy, .raw)"}
+          format: {enum: [auto, png, tiff, vtk, npy, raw], unit: "-",
+                   description: "image format; auto: from the suffix"}
+          raw:
+            description: "layout of a raw image"
+            type: object
+            additionalProperties: false
+            required: [shape]
+            properties:
+              shape: {type: array, minItems: 2, maxItems: 2, items: {type: integer, minimum: 4},
+                      unit: "pixels", description: "rows and columns"}
+              dtype: {enum: [uint8, uint16, int16, int32, float32, float64], unit: "-",
+                      description: "value type; unset: uint8"}
+          pixel_size: {$ref: "#/$defs/positive", unit: "m", description: "side of one image pixel"}
+          labels:
+            description: "values of a segmented image's two phases"
+            type: object
+            additionalProperties: false
+            required: [solid, pore]
+            properties:
+              solid: {type: number, unit: "-", description: "value of the solid pixels"}
+              pore: {type: number, unit: "-", description: "value of the pore pixels"}
+          threshold: {type: number, unit: "-", description: "gray value that separates solid from pore"}
+          porosity: {$ref: "#/$defs/fraction", unit: "1", description: "pore fraction the image is thresholded at"}
+          window:
+            description: "the part of the image that is the sample"
+            type: object
+            additionalProperties: false
+            required: [origin]
+            properties:
+              origin: {type: array, minItems: 2, maxItems: 2, items: {type: integer, minimum: 0},
+                       unit: "pixels", description: "(column, row) of the window's first pixel, row 0 at y = 0"}
+              size: {type: array, minItems: 2, maxItems: 2, items: {type: integer, minimum: 4},
+                     unit: "pixels", description: "(columns, rows); unset: to the image's end"}
+          cell: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/$defs/positive"},
+                 unit: "m", description: "(lx, ly) of a shapes entry's periodic cell"}
+          shapes:
+            type: array
+            minItems: 1
+            unit: "m"
+            description: "solids of a shapes entry: circle [cx, cy, r] or rectangle [x0, y0, x1, y1]"
+            items:
+              oneOf:
+                - type: object
+                  additionalProperties: false
+                  required: [circle]
+                  properties:
+                    circle: {type: array, minItems: 3, maxItems: 3, items: {type: number}}
+                - type: object
+                  additionalProperties: false
+                  required: [rectangle]
+                  properties:
+                    rectangle: {type: array, minItems: 4, maxItems: 4, items: {type: number}}
+          flow_direction: {$ref: "#/properties/sample_defaults/properties/flow_direction"}
+          body_forces: {$ref: "#/properties/sample_defaults/properties/body_forces"}
+          sph_resolutions: {$ref: "#/properties/sample_defaults/properties/sph_resolutions"}
+          fem_rasters: {$ref: "#/properties/sample_defaults/properties/fem_rasters"}
+          min_throat_spacings: {$ref: "#/properties/sample_defaults/properties/min_throat_spacings"}
+          periodicity: {$ref: "#/properties/sample_defaults/properties/periodicity"}
+          edge_mismatch_limit: {$ref: "#/properties/sample_defaults/properties/edge_mismatch_limit"}
+          smoothing_sigma: {$ref: "#/properties/sample_defaults/properties/smoothing_sigma"}
+          solid: {$ref: "#/properties/sample_defaults/properties/solid"}
+          reynolds_warning: {$ref: "#/properties/sample_defaults/properties/reynolds_warning"}
+          reynolds_limit: {$ref: "#/properties/sample_defaults/properties/reynolds_limit"}
+          memory: {$ref: "#/properties/sample_defaults/properties/memory"}
+  sample_defaults:
+    description: "settings of every sample entry that does not give its own"
+    type: object
+    additionalProperties: false
+    required: [flow_direction, body_forces, sph_resolutions, fem_rasters, min_throat_spacings,
+               periodicity, edge_mismatch_limit, smoothing_sigma, solid, reynolds_warning,
+               reynolds_limit, memory]
+    properties:
+      flow_direction: {enum: [x, y], default: x, unit: "-",
+                       description: "direction of the body force and of the permeability"}
+      body_forces:
+        type: array
+        minItems: 1
+        items: {$ref: "#/$defs/positive"}
+        default: [0.2, 0.4]
+        unit: "N/kg"
+        description: "body forces of the SPH Darcy sweep"
+      sph_resolutions:
+        type: array
+        minItems: 1
+        items: {type: integer, minimum: 8, maximum: 1024}
+        default: [64]
+        unit: "particles"
+        description: "SPH particles across the cell in the flow direction; the first runs the Darcy sweep, the others the first body force"
+      fem_rasters: {type: integer, minimum: 2, maximum: 4, default: 2, unit: "levels",
+                    description: "finer FEM levels beyond the first (an image's rasters, each twice as fine; shapes: mesh levels media.fem.refinement apart)"}
+      min_throat_spacings: {$ref: "#/$defs/positive", default: 4.0, unit: "spacings",
+                            description: "narrowest throat allowed at every SPH resolution, in lattice spacings"}
+      periodicity: {enum: [mirror, periodic, wrap], default: mirror, unit: "-",
+                    description: "mirror: append the mirror image in x and y; periodic: refuse edges that differ more than edge_mismatch_limit; wrap: take the image as periodic"}
+      edge_mismatch_limit: {$ref: "#/$defs/positive", default: 2.0, unit: "1",
+                            description: "largest difference of opposite edges over the mean difference of neighbouring columns (rows) of a periodic image"}
+      smoothing_sigma: {$ref: "#/$defs/nonnegative", default: 0.0, unit: "m",
+                        description: "standard deviation of the periodic Gaussian blur before thresholding"}
+      solid: {enum: [bright, dark], default: bright, unit: "-",
+              description: "which phase of an image is solid: the bright (larger) or the dark values"}
+      reynolds_warning: {$ref: "#/$defs/positive", default: 1.0, unit: "1",
+                         description: "pore Reynolds number u_intrinsic w / nu (w the narrowest throat) above which the log warns"}
+      reynolds_limit: {$ref: "#/$defs/positive", default: 10.0, unit: "1",
+                       description: "pore Reynolds number above which a body force is refused"}
+      memory:
+        description: "linear model of a sample job's peak memory, fitted to the study's benchmark files"
+        type: object
+        additionalProperties: false
+        required: [base_mb, sph_mb_per_point_image, sph_mb_per_point_shapes,
+                   fem_mb_per_surface_cell, limit_fraction]
+        properties:
+          base_mb: {$ref: "#/$defs/nonnegative", default: 250.0, unit: "MB",
+                    description: "memory of a job before its arrays"}
+          sph_mb_per_point_image: {$ref: "#/$defs/nonnegative", default: 0.075, unit: "MB",
+                                   description: "per SPH lattice point of an image sample"}
+          sph_mb_per_point_shapes: {$ref: "#/$defs/nonnegative", default: 0.005, unit: "MB",
+                                    description: "per SPH lattice point of a shapes sample"}
+          fem_mb_per_surface_cell: {$ref: "#/$defs/nonnegative", default: 0.009, unit: "MB",
+                                    description: "per unit of cell area over the square of the finest surface element size"}
+          limit_fraction: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.8,
+                           unit: "1", description: "largest share of this machine's memory a sample job may need"}
   targets:
     description: "what the study counts as met: the report's first screen marks each claim of the paper and each SPH-FEM difference against these"
     type: object

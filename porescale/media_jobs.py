@@ -86,3 +86,47 @@ def random_medium(berea_record, random, cell_size, porosity, resolution, min_thr
         "restarts": info["restarts"], "centres": info["centres"].tolist(),
     }
     return cell, info, record
+
+
+def run_sph(cell, resolution, body_force, params, threads, outputs, log):
+    """One SPH job on a porous cell: the scene at ``resolution`` particles across x and
+    ``body_force`` [N/kg], run to its steady test and averaged (porescale.averaging); writes
+    the history, the final particles and, last, the record (the job's mark of completion).
+    ``params``: the rule's fluid, sph, scheme_name, run_control, averaging; ``outputs``: its
+    record, history and particles paths. A diverging or never steady run ends the job with
+    its reason and writes nothing."""
+    import os
+
+    import pandas as pd
+
+    from sphcore.porous import porous_cell
+    from sphcore.simulation import Control, NotSteady, Scheme, SimulationDiverged, jit_warmup
+
+    from . import io
+    from .averaging import porous_flow
+
+    scheme = Scheme.from_config(params.fluid, params.sph)
+    compile_s = jit_warmup(scheme, scenes=("cell",))
+    log.info("JIT compile / cache load: %.2f s; %d threads", compile_s, threads)
+    scene = porous_cell(cell, resolution, body_force, scheme.viscosity,
+                        scheme.smoothing_length_ratio)
+    log.info("%s at b = %g N/kg: %d fluid + %d solid particles, lattice porosity %.5f "
+             "(geometry %.5f)", cell.name, body_force, scene.n_fluid, scene.n_solid,
+             scene.extra["lattice_porosity"], cell.porosity)
+    try:
+        record, _, final, history = porous_flow(scene, cell, scheme,
+                                                Control.from_config(params.run_control),
+                                                profile_points=3, profile_snapshots=1,
+                                                log=log, **params.averaging)
+    except (SimulationDiverged, NotSteady) as err:
+        log.error("%s", err)
+        sys.exit(1)
+    record.update(medium=cell.name, porosity=cell.porosity, body_force=body_force,
+                  scheme_name=params.scheme_name, compile_s=compile_s, threads=threads)
+    io.write_dataframe(outputs.history, pd.DataFrame(history))
+    tmp = outputs.particles + ".part.npz"
+    np.savez_compressed(tmp, positions=final.positions, velocities=final.velocities,
+                        solid_positions=scene.solid_positions, spacing=scene.spacing)
+    os.replace(tmp, outputs.particles)
+    io.write_json(outputs.record, record)
+    return record

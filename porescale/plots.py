@@ -172,3 +172,75 @@ def square_array_sph_figure(rows):
     ax_fem.legend(lines, [line.get_label() for line in lines], fontsize=7)
     ax_fem.set_title("inertia at the cells' body force (FEM)", fontsize=10)
     return fig
+
+
+def sample_geometry_figure(cell, record, resolution):
+    """A user's sample as the SPH lattice of its first resolution sees it (solid black,
+    flow along x; axes in mm), with its checks in the title."""
+    from .samples import lattice_solid
+    solid = lattice_solid(cell, resolution)
+    fig, ax = plt.subplots(figsize=(5.6, 5.0 * cell.ly / cell.lx + 0.6))
+    ax.imshow(solid, origin="lower", cmap="gray_r", interpolation="nearest",
+              extent=[0, 1e3 * cell.lx, 0, 1e3 * cell.ly])
+    ax.annotate("", xy=(0.95, 1.03), xytext=(0.75, 1.03), xycoords="axes fraction",
+                arrowprops={"arrowstyle": "->", "color": "C3"})
+    ax.text(0.74, 1.03, "flow (sample's " + record["flow_direction"] + ")",
+            transform=ax.transAxes, ha="right", va="center", fontsize=8, color="C3")
+    ax.set_xlabel("x along the flow [mm]")
+    ax.set_ylabel("y [mm]")
+    throat = record["throat_spacings"][str(resolution)]
+    ax.set_title(f"{record['name']} ({record['kind']}): porosity {record['porosity']:.4f}, "
+                 f"{solid.shape[1]} x {solid.shape[0]} lattice,\nnarrowest throat "
+                 f"{throat:.1f} spacings", fontsize=9, pad=16)
+    return fig
+
+
+def sample_figure(record, particles_path, name):
+    """A user's sample, SPH against FEM: the mean velocity against the body force (SPH with
+    its fit, the Stokes FEM line, FEM with inertia at each force), k against the SPH
+    resolution beside the FEM's, and the SPH speed field at the first force."""
+    fig, axes = plt.subplots(1, 3, figsize=(16, 4.6))
+    s, f = record["sph"], record["fem"]
+    b = np.array(record["body_forces"])
+    line = np.linspace(0.0, 1.05 * b.max(), 50)
+    nu_u = np.array(s["u_superficial"]) / np.array(s["k_per_force"])   # b / nu per force
+    u_per_k = nu_u[0] / b[0]                                            # 1 / nu
+    ax = axes[0]
+    ax.errorbar(b, 1e3 * np.array(s["u_superficial"]),
+                yerr=1e3 * np.array(s["standard_errors"]) * np.array(s["u_superficial"]),
+                fmt="o", color="C0", label=f"SPH, {s['resolution']} across")
+    ax.plot(line, 1e3 * (s["slope"] * line + s["intercept"]), "-", color="C0", lw=1,
+            label=f"SPH fit: k = {s['k_darcy']:.4g} m^2, R^2 = {s['r2']:.5f}")
+    ax.plot(line, 1e3 * f["k_darcy"] * u_per_k * line, "k:",
+            label=f"FEM Stokes (extrapolated): k = {f['k_darcy']:.4g} m^2")
+    ax.plot(b, 1e3 * np.array(f["k_navier_stokes"]) * u_per_k * b, "kx",
+            label="FEM Navier-Stokes at each b")
+    ax.set_xlabel("body force b [N/kg]")
+    ax.set_ylabel("superficial velocity U [mm/s]")
+    ax.set_xlim(0, None)
+    ax.set_ylim(0, None)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    ax.set_title(f"{name}: SPH - FEM {100 * record['k_rel_diff']:+.2f}% (Stokes)", fontsize=9)
+    ax = axes[1]
+    check = record["resolution_check"]
+    n = np.array([c["resolution"] for c in check])
+    k = np.array([c["k_darcy"] for c in check])
+    err = np.array([c["standard_error"] for c in check]) * k
+    ax.errorbar(n, k, yerr=err, fmt="o-", color="C0",
+                label=f"SPH at b = {check[0]['body_force']:g} N/kg")
+    ax.axhline(f["k_darcy"], color="k", ls=":", label="FEM Stokes, extrapolated")
+    ax.axhspan(f["k_darcy"] - f["extrapolation_error"], f["k_darcy"] + f["extrapolation_error"],
+               color="0.85", label="FEM extrapolation error")
+    ax.axhline(f["k_navier_stokes"][0], color="k", ls="--", lw=1,
+               label=f"FEM Navier-Stokes at b = {b[0]:g} N/kg")
+    ax.set_xscale("log", base=2)
+    ax.set_xticks(n, [str(v) for v in n])
+    ax.set_xlabel("SPH particles across the flow direction")
+    ax.set_ylabel("k [m^2]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    ax.set_title("k against the SPH resolution", fontsize=9)
+    particle_field(fig, axes[2], particles_path,
+                   f"SPH speed at b = {b[0]:g} N/kg, end of run")
+    return fig

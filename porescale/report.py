@@ -39,6 +39,7 @@ RERUN = ("bash workflow/run.sh reproduce      # everything\n"
          ".venv/bin/snakemake --cores 2 validation   # channel validation only\n"
          ".venv/bin/snakemake --cores 2 cells        # SPH vs FEM on the regular cells\n"
          ".venv/bin/snakemake --cores 2 media        # Berea, random medium, Darcy sweep\n"
+         ".venv/bin/snakemake --cores 2 samples      # every sample of config samples:\n"
          ".venv/bin/snakemake --cores 2 stability    # stability sweeps\n"
          ".venv/bin/snakemake --cores 2 --config cells='{body_force: 0.4}'   # one value "
          "changed\n"
@@ -52,6 +53,7 @@ STAGE_WORDS = {
     "fem": "FEM reference: cells, channel check, square arrays",
     "cells": "SPH on the regular cells, FEM on their lattice staircase",
     "media": "porous media: geometry, FEM, SPH Darcy sweep",
+    "samples": "the user's samples: geometry, FEM, SPH Darcy sweep",
     "benchmark": "solver speed, run time against error",
     "stability": "stability sweeps and region",
 }
@@ -636,6 +638,62 @@ def media_section(summary, config, figures):
             "media_particles": "SPH particle fields of the media"}))
 
 
+def sample_rows(name, m):
+    """One row of the samples table: SPH and FEM k, their differences and the FEM's own
+    extrapolation error."""
+    s, f = m["sph"], m["fem"]
+    return [name, m["kind"], m["flow_direction"], f"{m['porosity']:.4f}",
+            f"{m['throat_spacings'][str(s['resolution'])]:.1f}", s["resolution"],
+            num(s["k_darcy"], 5), f"{s['r2']:.5f}", num(f["k_darcy"], 5),
+            pct(m["extrapolation_rel_error"], 2), pct(m["k_rel_diff"], 2, "+"),
+            ", ".join(pct(d, 2, "+") for d in m["k_rel_diff_navier_stokes"]),
+            ", ".join(f"{r:.2g}" for r in m["reynolds"]),
+            f"{s['wall_s']:.0f}", f"{f['wall_s']:.1f}"]
+
+
+def samples_section(summary, figures):
+    """The user's samples: one table row each, the resolution check, and their figures."""
+    found = summary.get("samples", {})
+    if not found:
+        return ""
+    rows = [sample_rows(name, m) for name, m in found.items()]
+    check = [[name, c["resolution"], f"{c['body_force']:g}", num(c["k_darcy"], 5),
+              pct(c["standard_error"], 2), pct(c["k_rel_diff"], 2, "+"),
+              pct(c["k_rel_diff_navier_stokes"], 2, "+"), c["steps"], f"{c['wall_s']:.0f}"]
+             for name, m in found.items() for c in m["resolution_check"]]
+    captions = {}
+    for name in found:
+        captions[f"sample_{name}_geometry"] = f"{name}: the sample on the SPH lattice"
+        captions[f"sample_{name}"] = f"{name}: SPH against FEM"
+    return (
+        "<p>Each sample from the configuration's <code>samples:</code> list: FEM (Stokes) on "
+        "a ladder of rasters or meshes, extrapolated, with its own error estimate; SPH at "
+        "each body force to steady state and averaged; FEM with inertia at each body force "
+        "beside it, since SPH carries inertia. The permeability's uncertainty is the "
+        "SPH-FEM difference and the FEM extrapolation error side by side.</p>"
+        + table(["sample", "kind", "flow", "porosity", "throat [dx]", "SPH across",
+                 "k SPH [m^2]", "R^2", "k FEM [m^2]", "FEM extrapolation error",
+                 "SPH - FEM (Stokes)", "SPH - FEM with inertia, per b", "Re per b",
+                 "SPH wall [s]", "FEM wall [s]"], rows,
+                "k_darcy = nu x the slope of the superficial velocity against b; "
+                "differences (k_SPH - k_FEM) / k_FEM; Re = u_intrinsic w / nu of the Stokes "
+                "FEM, w the narrowest throat.")
+        + table(["sample", "SPH across", "b [N/kg]", "k SPH [m^2]", "standard error",
+                 "SPH - FEM (Stokes)", "SPH - FEM with inertia", "steps", "SPH wall [s]"],
+                check, "SPH k at the first body force at each resolution; standard error of "
+                "the time average, relative.")
+        + figures_html(figures, captions))
+
+
+def sample_page(name, record, figure_paths):
+    """A sample's own HTML page (target sample_NAME): its section of the study report."""
+    figures = {Path(p).stem: p for p in figure_paths if str(p).endswith(".png")}
+    body = samples_section({"samples": {name: record}}, figures)
+    return (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>Sample {name}: SPH "
+            f"against FEM</title><style>{STYLE}</style></head><body><h1>Sample "
+            f"{html.escape(name)}: SPH against FEM</h1>{body}</body></html>")
+
+
 def runtime_section(summary, figures):
     bench = summary.get("benchmark", [])
     if not bench:
@@ -764,6 +822,7 @@ def sections(summary, config, figures):
          square_array_sph_section(summary, figures)),
         ("media", "Porous media and the Darcy sweep (paper figures 4-7)",
          media_section(summary, config, figures)),
+        ("samples", "Your samples: SPH against FEM", samples_section(summary, figures)),
         ("runtime", "Run time against error", runtime_section(summary, figures)),
         ("stability", "Stability (Poiseuille channel and cylinder cell)",
          stability_section(summary, figures)),

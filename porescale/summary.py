@@ -43,9 +43,10 @@ def validation_entries(names, paths):
     return out
 
 
-def build(inputs, entries, media, job_rules, root="."):
+def build(inputs, entries, media, job_rules, root=".", samples=()):
     """The whole summary: ``inputs`` are the summary rule's named inputs (paths), ``entries``
-    the validation entry names, ``media`` the medium names, ``job_rules`` the study's rules
+    the validation entry names, ``media`` the medium names (``samples`` the user's samples'),
+    ``job_rules`` the study's rules
     as :func:`job_records` takes them; ``root`` is the directory the workflow runs in."""
     validation = validation_entries(entries, inputs["validation"])
     validation["convergence"] = {c["flow"]: c for c in map(io.read_json, inputs["convergence"])}
@@ -64,6 +65,8 @@ def build(inputs, entries, media, job_rules, root="."):
                       (inputs.get("square_array_sph_full") or [inputs["square_array_sph"]])[0]
                   )["points"]},
         "media": {name: io.read_json(path) for name, path in zip(media, inputs["media"])},
+        **({"samples": {name: io.read_json(path)
+                        for name, path in zip(samples, inputs["samples"])}} if samples else {}),
         "fem_checks": {"channel": io.read_json(inputs["fem_channel"]),
                        "square_array": io.read_json(inputs["fem_square_array"])},
         "sph_speed": sph_speed,

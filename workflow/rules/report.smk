@@ -35,6 +35,8 @@ FIGURES = [
     *rules.stability_figure.output,
     *rules.stability_cell_figure.output,
     *rules.stability_long_run.output,
+    *[f"results/figures/sample_{name}{kind}.{ext}" for name in SAMPLES
+      for kind in ("", "_geometry") for ext in ("png", "svg")],
 ]
 STUDY_JOBS = [
     {
@@ -66,6 +68,7 @@ rule summary:
             if os.path.exists(p)
         ],
         media=expand("results/media/{medium}.json", medium=MEDIA),
+        samples=expand("results/samples/{sample}.json", sample=SAMPLES),
         fem_channel="results/fem/channel_check.json",
         fem_square_array="results/fem/square_array.json",
         runtime_vs_error="results/benchmark/runtime_vs_error.csv",
@@ -83,6 +86,7 @@ rule summary:
     params:
         entries=list(VALIDATION_ENTRIES),
         media=MEDIA,
+        samples=list(SAMPLES),
         jobs=STUDY_JOBS,
         # the code that builds the summary, so that editing it rebuilds the summary
         code=source_fingerprint(

@@ -1,0 +1,680 @@
+"""A user's own sample: an image (segmented or grayscale) or a list of shapes, made into the
+periodic cell both solvers see, with every check that comes before a solve.
+
+An image entry goes through these steps, in this order (lengths in m, images in pixels):
+  1. read the file (PNG, TIFF, raw with a shape and dtype, legacy VTK, NumPy ``.npy``);
+     rows are stored bottom first (y up): PNG and TIFF rows are flipped, VTK, raw and NumPy
+     arrays are taken as stored (row 0 at y = 0);
+  2. cut the window (``window.origin`` (column, row), ``window.size`` (columns, rows));
+  3. make the solid indicator: a two-valued image (or the two labels the entry names) gives
+     1 for solid and 0 for pore; a grayscale image gives its values (negated where the solid
+     is dark), thresholded at ``threshold`` or at the level of the target ``porosity``;
+  4. make it periodic: ``mirror`` appends the mirror image along x and along y (the usual
+     treatment of a sample cut from a larger body); ``periodic`` refuses a window whose
+     opposite edges differ more than ``edge_mismatch_limit`` times as much as neighbouring
+     columns (rows) inside it do; ``wrap`` takes it as it is (the Berea model's treatment);
+  5. turn it so that the flow direction is x (the solvers drive the flow along x);
+  6. smooth it with a periodic Gaussian of ``smoothing_sigma`` [m], if asked;
+  7. resample it (bilinear, periodic) onto each lattice the solvers use, and threshold it
+     there: at 1/2 for an indicator, at ``threshold``, or at the quantile of ``porosity``.
+A shapes entry is a cell of size ``cell`` with circles and axis-aligned rectangles
+(``porescale.geometry.PeriodicCell``): both solvers see the exact shapes.
+
+The checks before any solve (:func:`check_geometry`): the pore space percolates in the flow
+direction, its narrowest throat spans ``min_throat_spacings`` lattice spacings at every SPH
+resolution (else the resolution that would resolve it is named), and the largest job's
+memory, estimated from the study's own measurements, fits this machine.
+"""
+
+import argparse
+import math
+import os
+import re
+import sys
+from pathlib import Path
+
+import numpy as np
+import yaml
+from scipy import ndimage
+
+from .geometry import Circle, ImageCell, PeriodicCell, Rectangle, narrowest_gap
+from .media import MediumError, mean_chord, percolates_x, read_vtk_image, throat_width
+
+NAME_PATTERN = re.compile(r"^[a-z][a-z0-9_]*$")
+FORMATS = {".png": "png", ".tif": "tiff", ".tiff": "tiff", ".raw": "raw", ".vtk": "vtk",
+           ".npy": "npy"}
+PERIODICITY = ("mirror", "periodic", "wrap")
+# each FEM raster of an image has twice the pixels across of the one before (femref.media)
+RASTER_REFINEMENT = 2
+
+
+class SampleError(MediumError):
+    """A sample entry cannot be made into a cell: the message names the key, the value and
+    the remedy."""
+
+
+def entry_settings(entry, defaults):
+    """The entry with every setting of ``sample_defaults`` it does not give itself."""
+    merged = dict(defaults)
+    merged.update(entry)
+    return merged
+
+
+def image_format(entry):
+    """The entry's image format: ``format``, or from the file's suffix."""
+    fmt = entry.get("format", "auto")
+    if fmt != "auto":
+        return fmt
+    suffix = Path(entry["image"]).suffix.lower()
+    if suffix not in FORMATS:
+        raise SampleError(f"samples.{entry['name']}.image = {entry['image']!r}: the suffix "
+                          f"{suffix!r} names no known format; allowed: "
+                          f"{', '.join(sorted(FORMATS))}, or set samples.{entry['name']}.format")
+    return FORMATS[suffix]
+
+
+def read_image(entry, root="."):
+    """The entry's image as a 2D array, row 0 at y = 0 (see the module's step 1)."""
+    name = entry["name"]
+    path = Path(root) / entry["image"]
+    key = f"samples.{name}.image"
+    if not path.is_file():
+        raise SampleError(f"{key} = {entry['image']!r}: the file {str(path)!r} does not exist; "
+                          f"give the path of the image, relative to the project root")
+    fmt = image_format(entry)
+    try:
+        if fmt in ("png", "tiff"):
+            from PIL import Image
+            with Image.open(path) as img:
+                if img.mode in ("RGB", "RGBA", "P", "LA", "CMYK"):
+                    img = img.convert("L")   # luminance of a colour image
+                values = np.flipud(np.asarray(img))
+        elif fmt == "raw":
+            raw = entry.get("raw")
+            if not raw:
+                raise SampleError(f"samples.{name}.raw is missing; a raw image needs "
+                                  f"raw: {{shape: [rows, columns], dtype: uint8}}")
+            rows, cols = raw["shape"]
+            dtype = np.dtype(raw.get("dtype", "uint8"))
+            values = np.fromfile(path, dtype=dtype)
+            if values.size != rows * cols:
+                raise SampleError(f"{key} = {entry['image']!r}: {values.size} values of dtype "
+                                  f"{dtype} for samples.{name}.raw.shape = [{rows}, {cols}] "
+                                  f"(expected {rows * cols}); fix the shape or the dtype")
+            values = values.reshape(rows, cols)
+        elif fmt == "vtk":
+            values, _ = read_vtk_image(path)
+        else:
+            values = np.load(path, allow_pickle=False)
+    except SampleError:
+        raise
+    except MediumError as err:
+        raise SampleError(f"{key}: {err}") from err
+    except Exception as err:  # noqa: BLE001  (any reader's failure is a bad file)
+        raise SampleError(f"{key} = {entry['image']!r} does not parse as a {fmt} image: "
+                          f"{err}") from err
+    values = np.asarray(values)
+    if values.ndim == 3 and 1 in values.shape:
+        values = values.reshape([s for s in values.shape if s != 1])
+    if values.ndim != 2 or min(values.shape) < 4:
+        raise SampleError(f"{key} = {entry['image']!r}: an array of shape {values.shape}; "
+                          f"allowed: a 2D image of at least 4 x 4 pixels")
+    return values
+
+
+def cut_window(values, entry):
+    """The entry's window (``window.origin`` (column, row), ``window.size`` (columns,
+    rows)) of the image; the whole image without one."""
+    window = entry.get("window")
+    if not window:
+        return values
+    (c0, r0), (nc, nr) = window["origin"], window.get("size", [values.shape[1],
+                                                               values.shape[0]])
+    rows, cols = values.shape
+    if not (c0 + nc <= cols and r0 + nr <= rows):
+        raise SampleError(f"samples.{entry['name']}.window: origin ({c0}, {r0}) and size "
+                          f"({nc}, {nr}) do not fit the {cols} x {rows} image; allowed: "
+                          f"origin + size <= ({cols}, {rows})")
+    return values[r0:r0 + nr, c0:c0 + nc]
+
+
+def solid_field(values, entry):
+    """(field, level, how): the solid indicator or grayscale field, larger = more solid, and
+    the level it is thresholded at (None: at the quantile of ``porosity``)."""
+    name = entry["name"]
+    labels = entry.get("labels")
+    porosity, threshold = entry.get("porosity"), entry.get("threshold")
+    dark = entry.get("solid", "bright") == "dark"
+    distinct = np.unique(values)
+    if labels:
+        missing = [k for k in ("solid", "pore") if labels[k] not in distinct]
+        if missing:
+            raise SampleError(
+                f"samples.{name}.labels: {', '.join(f'{k} = {labels[k]!r}' for k in missing)} "
+                f"not found in the image; its values are {_few(distinct)}")
+        other = np.setdiff1d(distinct, [labels["solid"], labels["pore"]])
+        if other.size:
+            raise SampleError(f"samples.{name}.labels: the image also holds the values "
+                              f"{_few(other)}, which are neither the solid ({labels['solid']}) "
+                              f"nor the pore ({labels['pore']}) label; allowed: an image of "
+                              f"those two labels only")
+        field = (values == labels["solid"]).astype(float)
+        return field, (None if porosity is not None else 0.5), "labels"
+    if distinct.size == 2 and threshold is None:
+        solid_value = distinct[0] if dark else distinct[1]
+        field = (values == solid_value).astype(float)
+        return field, (None if porosity is not None else 0.5), "two-phase"
+    if distinct.size < 2:
+        raise SampleError(f"samples.{name}.image: every pixel has the value {distinct[0]}; "
+                          f"allowed: an image with both solid and pore")
+    if threshold is None and porosity is None:
+        raise SampleError(f"samples.{name}: a grayscale image ({distinct.size} distinct "
+                          f"values, {_few(distinct)}) needs samples.{name}.threshold (the "
+                          f"value that separates solid from pore) or samples.{name}.porosity "
+                          f"(the pore fraction to threshold at)")
+    field = values.astype(float)
+    if dark:
+        field = -field
+    if porosity is not None:
+        return field, None, "porosity"
+    return field, (-threshold if dark else threshold), "threshold"
+
+
+def _few(values, n=8):
+    values = [v.item() if hasattr(v, "item") else v for v in values]
+    return ", ".join(map(str, values[:n])) + (", ..." if len(values) > n else "")
+
+
+def edge_mismatch(solid):
+    """How much the opposite edges of a binary image differ, against neighbouring lines
+    inside it: {"x": ratio, "y": ratio} of the fraction of differing pixels between the last
+    and the first column (row) over the mean fraction between neighbouring columns (rows).
+    A periodic image gives about 1."""
+    out = {}
+    for axis, key in ((1, "x"), (0, "y")):
+        lines = np.moveaxis(solid, axis, 0)
+        inside = np.mean(lines[1:] != lines[:-1], axis=1).mean()
+        edge = np.mean(lines[-1] != lines[0])
+        out[key] = float(edge / inside) if inside > 0 else (0.0 if edge == 0 else math.inf)
+    return out
+
+
+def mirrored(field):
+    """The field with its mirror images appended along x and along y: periodic."""
+    wide = np.concatenate([field, field[:, ::-1]], axis=1)
+    return np.concatenate([wide, wide[::-1, :]], axis=0)
+
+
+def resample_periodic(field, shape_out):
+    """Bilinear periodic resampling of a field onto the pixel centres of ``shape_out``
+    (rows, columns)."""
+    coords = [(np.arange(n_out) + 0.5) * n_in / n_out - 0.5
+              for n_in, n_out in zip(field.shape, shape_out)]
+    yy, xx = np.meshgrid(coords[0], coords[1], indexing="ij")
+    return ndimage.map_coordinates(field, [yy, xx], order=1, mode="grid-wrap")
+
+
+def raster_shape(field_shape, resolution, name):
+    """(rows, columns) of the lattice with ``resolution`` pixels across x for a field of
+    ``field_shape``; the rows must come out whole."""
+    rows, cols = field_shape
+    exact = rows * resolution / cols
+    if abs(exact - round(exact)) > 1e-9:
+        step = cols // math.gcd(rows, cols)
+        raise SampleError(f"samples.{name}: resolution {resolution} gives {exact:g} lattice "
+                          f"rows for a cell of {cols} x {rows} image pixels; allowed: "
+                          f"multiples of {step}")
+    return int(round(exact)), resolution
+
+
+def prepare_image(entry, root="."):
+    """Steps 1-6 of the module: (field on the image's pixels, flow along x; its pixel size
+    [m]; the threshold level (None: porosity quantile); a record of what was done)."""
+    name = entry["name"]
+    values = read_image(entry, root)
+    window = cut_window(values, entry)
+    field, level, how = solid_field(window, entry)
+    binary = (field > level) if level is not None else _quantile_solid(field, entry["porosity"])
+    mismatch = edge_mismatch(binary)
+    limit = entry["edge_mismatch_limit"]
+    periodicity = entry["periodicity"]
+    if periodicity == "periodic" and max(mismatch.values()) > limit:
+        raise SampleError(f"samples.{name}.periodicity = 'periodic': the opposite edges of the "
+                          f"window differ {mismatch['x']:.2f} (x) and {mismatch['y']:.2f} (y) "
+                          f"times as much as neighbouring columns and rows inside it; allowed: "
+                          f"at most samples.{name}.edge_mismatch_limit = {limit}. Use "
+                          f"periodicity: mirror for a sample that is not periodic")
+    if periodicity == "mirror":
+        field = mirrored(field)
+    if entry["flow_direction"] == "y":
+        field = field.T
+    sigma = entry.get("smoothing_sigma", 0.0) or 0.0
+    if sigma > 0:
+        field = ndimage.gaussian_filter(field, sigma / entry["pixel_size"], mode="wrap")
+    record = {"image_shape": list(values.shape), "window_shape": list(window.shape),
+              "segmentation": how, "edge_mismatch": mismatch, "periodicity": periodicity,
+              "window_porosity": float(1.0 - binary.mean()),
+              "image_porosity": float(1.0 - binary.mean()) if window is values else None}
+    return field, entry["pixel_size"], level, record
+
+
+def _quantile_solid(field, porosity):
+    return field > np.quantile(field, porosity)
+
+
+def image_raster(field, pixel_size, level, entry, resolution):
+    """The image sample on the lattice of ``resolution`` pixels across (flow) x, as an
+    ``ImageCell``, and the threshold level used there."""
+    shape = raster_shape(field.shape, resolution, entry["name"])
+    fine = resample_periodic(field, shape) if shape != field.shape else field
+    if level is None:
+        level = float(np.quantile(fine, entry["porosity"]))
+    cell_x = field.shape[1] * pixel_size
+    return ImageCell(fine > level, cell_x / resolution, name=entry["name"]), float(level)
+
+
+def shapes_cell(entry):
+    """The shapes entry as a PeriodicCell, turned so that the flow is along x."""
+    lx, ly = entry["cell"]
+    solids = []
+    for k, shape in enumerate(entry["shapes"]):
+        if "circle" in shape:
+            cx, cy, r = shape["circle"]
+            solids.append(Circle(cx, cy, r) if entry["flow_direction"] == "x"
+                          else Circle(cy, cx, r))
+        else:
+            x0, y0, x1, y1 = shape["rectangle"]
+            solids.append(Rectangle(x0, y0, x1, y1) if entry["flow_direction"] == "x"
+                          else Rectangle(y0, x0, y1, x1))
+    if entry["flow_direction"] == "y":
+        lx, ly = ly, lx
+    for k, solid in enumerate(solids):
+        x0, y0, x1, y1 = solid.bbox()
+        tol = 1e-9 * max(lx, ly)
+        # a solid whose edge just touches a cell side meets it in a point the mesher cannot
+        # make periodic
+        if isinstance(solid, Circle) and any(
+                abs(v - side) < tol for v, side in ((x0, 0.0), (x1, lx), (y0, 0.0), (y1, ly))):
+            raise SampleError(f"samples.{entry['name']}.shapes.{k}: {entry['shapes'][k]} "
+                              f"touches a side of the cell in a single point; allowed: "
+                              f"circles that cross a side or stay clear of it")
+    try:
+        return PeriodicCell(float(lx), float(ly), tuple(solids), name=entry["name"])
+    except ValueError as err:
+        raise SampleError(f"samples.{entry['name']}.shapes: {err}") from err
+
+
+def lattice_solid(cell, resolution):
+    """Solid mask [row, column] of a cell at the SPH lattice points of ``resolution``
+    across x (what ``sphcore.porous.porous_cell`` classifies)."""
+    if isinstance(cell, ImageCell):
+        return cell.solid
+    dx = cell.lx / resolution
+    ny = int(round(cell.ly / dx))
+    if abs(ny * dx - cell.ly) > 1e-9 * cell.ly:
+        raise SampleError(f"samples.{cell.name}: resolution {resolution} gives "
+                          f"{cell.ly / dx:g} lattice rows for a {cell.lx} x {cell.ly} m cell; "
+                          f"allowed: resolutions with a whole number of rows")
+    xs = (np.arange(resolution) + 0.5) * dx
+    ys = (np.arange(ny) + 0.5) * dx
+    X, Y = np.meshgrid(xs, ys, indexing="xy")
+    return np.asarray(cell.solid_mask(X, Y), dtype=bool)
+
+
+def machine_memory_mb():
+    """Physical memory of this machine [MB]."""
+    return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") / 1e6
+
+
+def memory_estimate(kind, sph_points, fem_surface_cells, model):
+    """Peak memory [MB] of the sample's largest SPH and FEM jobs, from the linear model of
+    ``sample_defaults.memory`` (fitted to the study's benchmark files, D53): SPH grows with
+    its lattice points (on an image mostly through its surface-distance raster), FEM with
+    the cell area over the square of its finest surface element size."""
+    rate = model["sph_mb_per_point_image" if kind == "image" else "sph_mb_per_point_shapes"]
+    return {"sph_mb": float(model["base_mb"] + rate * sph_points),
+            "fem_mb": float(model["base_mb"] + model["fem_mb_per_surface_cell"]
+                            * fem_surface_cells)}
+
+
+def fem_surface_size(kind, cell, fem_cfg, entry):
+    """Element size [m] at the solid surfaces of the FEM ladder's finest level."""
+    if kind == "image":
+        finest = entry["sph_resolutions"][0] * RASTER_REFINEMENT ** entry["fem_rasters"]
+        return min(fem_cfg["surface_size"], 0.5 * cell.lx / finest)
+    return fem_cfg["surface_size"] / fem_cfg["refinement"] ** entry["fem_rasters"]
+
+
+def check_geometry(cells, entry, fem_cfg, memory_limit_mb=None):
+    """The checks before any solve, on the SPH lattice of each resolution (``cells``:
+    {resolution: cell}, the first the Darcy sweep's). Returns the geometry record's checks:
+    porosity, percolates, throat_spacings per resolution, memory estimate."""
+    name = entry["name"]
+    resolutions = sorted(cells)
+    first = entry["sph_resolutions"][0]
+    solid = lattice_solid(cells[first], first)
+    pore = ~solid
+    if not percolates_x(pore):
+        raise SampleError(f"samples.{name}: the pore space does not percolate in the flow "
+                          f"direction {entry['flow_direction']} at resolution {first} "
+                          f"(porosity {pore.mean():.4f}), so no steady flow exists; allowed: "
+                          f"a sample connected across the cell. Choose another window, flow "
+                          f"direction, threshold or porosity")
+    throats = {}
+    for n in resolutions:
+        throats[n] = throat_width(~lattice_solid(cells[n], n))
+    minimum = entry["min_throat_spacings"]
+    for n in resolutions:
+        if throats[n] < minimum:
+            need = math.ceil(n * minimum / max(throats[n], 1e-12))
+            raise SampleError(f"samples.{name}.sph_resolutions: the narrowest throat is "
+                              f"{throats[n]:.2f} lattice spacings at resolution {n}; allowed: "
+                              f"at least samples.{name}.min_throat_spacings = {minimum}. A "
+                              f"resolution of about {need} would resolve it")
+    kind = "image" if "image" in entry else "shapes"
+    finest = max(resolutions)
+    rows, cols = lattice_solid(cells[finest], finest).shape
+    surface = fem_surface_size(kind, cells[first], fem_cfg, entry)
+    memory = memory_estimate(kind, rows * cols, cells[first].lx * cells[first].ly / surface**2,
+                             entry["memory"])
+    limit = memory_limit_mb or entry["memory"]["limit_fraction"] * machine_memory_mb()
+    for job, mb in memory.items():
+        if mb > limit:
+            what = ("the finest SPH resolution" if job == "sph_mb"
+                    else f"the FEM's finest level (surface elements of {surface:.3g} m)")
+            raise SampleError(f"samples.{name}: {what} needs about {mb:.0f} MB, more than the "
+                              f"{limit:.0f} MB this machine allows (sample_defaults.memory."
+                              f"limit_fraction = {entry['memory']['limit_fraction']} of "
+                              f"{machine_memory_mb():.0f} MB); lower samples.{name}."
+                              f"{'sph_resolutions' if job == 'sph_mb' else 'fem_rasters'} or "
+                              f"cut a smaller window")
+    cell = cells[first]
+    pore_first = ~solid
+    return {"porosity": float(cell.porosity), "lattice_porosity": float(pore_first.mean()),
+            "percolates": True, "throat_spacings": {str(n): throats[n] for n in resolutions},
+            "throat_width": throats[first] * cell.lx / first,
+            "mean_pore_chord": mean_chord(pore_first) * cell.lx / first,
+            "memory_estimate_mb": memory, "memory_limit_mb": float(limit)}
+
+
+def build(entry, fem_cfg, root="."):
+    """Every cell the sample's jobs need: {resolution: cell} for the SPH resolutions and (an
+    image's) FEM rasters, the record of the geometry and its checks."""
+    name = entry["name"]
+    if "image" in entry:
+        field, pixel, level, record = prepare_image(entry, root)
+        first = entry["sph_resolutions"][0]
+        wanted = sorted(set(entry["sph_resolutions"])
+                        | {first * RASTER_REFINEMENT**k for k in range(entry["fem_rasters"] + 1)})
+        cells, levels = {}, {}
+        for n in wanted:
+            cells[n], levels[n] = image_raster(field, pixel, level, entry, n)
+        record.update(kind="image", image=entry["image"], pixel_size=entry["pixel_size"],
+                      cell_size=[cells[first].lx, cells[first].ly],
+                      threshold_levels={str(n): v for n, v in levels.items()},
+                      diagonals_closed={str(n): c.closed for n, c in cells.items()},
+                      fem_rasters=[first * RASTER_REFINEMENT**k
+                                   for k in range(entry["fem_rasters"] + 1)])
+    else:
+        cell = shapes_cell(entry)
+        cells = {n: cell for n in entry["sph_resolutions"]}
+        record = {"kind": "shapes", "cell_size": [cell.lx, cell.ly],
+                  "shapes": len(cell.solids), "narrowest_gap": narrowest_gap(cell)}
+    sph = {n: cells[n] for n in entry["sph_resolutions"]}
+    record.update(check_geometry(sph, entry, fem_cfg))
+    record.update(name=name, flow_direction=entry["flow_direction"],
+                  sph_resolutions=list(entry["sph_resolutions"]),
+                  body_forces=list(entry["body_forces"]))
+    return cells, record
+
+
+def save_cells(path, cells):
+    """Write {resolution: cell} (the output of :func:`build`) to one ``.npz``, atomically."""
+    arrays = {"resolutions": np.array(sorted(cells))}
+    for n, cell in cells.items():
+        if isinstance(cell, ImageCell):
+            arrays[f"solid_n{n}"] = cell.solid
+            arrays[f"pixel_n{n}"] = np.array(cell.pixel_size)
+        else:
+            arrays[f"cell_n{n}"] = np.array([cell.lx, cell.ly])
+            arrays[f"circles_n{n}"] = np.array(
+                [[c.cx, c.cy, c.radius] for c in cell.solids if isinstance(c, Circle)]
+            ).reshape(-1, 3)
+            arrays[f"rectangles_n{n}"] = np.array(
+                [[r.x0, r.y0, r.x1, r.y1] for r in cell.solids if isinstance(r, Rectangle)]
+            ).reshape(-1, 4)
+        arrays["name"] = np.array(cell.name)
+    tmp = str(path) + ".part.npz"
+    np.savez_compressed(tmp, **arrays)
+    os.replace(tmp, path)
+
+
+def load_cell(path, resolution):
+    """The cell of one resolution written by :func:`save_cells`."""
+    data = np.load(path)
+    name, n = str(data["name"]), int(resolution)
+    if f"solid_n{n}" in data:
+        return ImageCell(data[f"solid_n{n}"], float(data[f"pixel_n{n}"]), name=name,
+                         close_diagonals=False)
+    lx, ly = data[f"cell_n{n}"]
+    solids = ([Circle(*map(float, c)) for c in data[f"circles_n{n}"]]
+              + [Rectangle(*map(float, r)) for r in data[f"rectangles_n{n}"]])
+    return PeriodicCell(float(lx), float(ly), tuple(solids), name=name)
+
+
+def entry_problems(config, root="."):
+    """What is wrong with the samples section, before anything runs: names, duplicates,
+    the keys an image needs, and whether each image exists and parses."""
+    problems, seen = [], set()
+    defaults = config["sample_defaults"]
+    for k, raw in enumerate(config.get("samples") or []):
+        name = raw.get("name", f"#{k}")
+        if name in seen:
+            problems.append(f"samples.{k}.name = {name!r} is not allowed: another entry has "
+                            f"that name; allowed: a name used once")
+        seen.add(name)
+        entry = entry_settings(raw, defaults)
+        if ("image" in entry) == ("shapes" in entry):
+            problems.append(f"samples.{name}: give exactly one of image or shapes")
+            continue
+        if "image" in entry:
+            try:
+                field, _, _, _ = prepare_image(entry, root)
+            except SampleError as err:
+                problems.append(str(err))
+                continue
+            try:
+                raster_shape(field.shape, entry["sph_resolutions"][0], name)
+            except SampleError as err:
+                problems.append(str(err))
+        else:
+            if "cell" not in entry:
+                problems.append(f"samples.{name}.cell is missing: a shapes entry needs the "
+                                f"cell size [lx, ly] in m")
+                continue
+            try:
+                shapes_cell(entry)
+            except SampleError as err:
+                problems.append(str(err))
+    return problems
+
+
+def reynolds_check(entry, k_stokes, porosity, throat, viscosity, log=None):
+    """Pore Reynolds number u_intrinsic w / nu at each body force from the Stokes k (w the
+    narrowest throat [m]); a warning above ``reynolds_warning``, a SampleError above
+    ``reynolds_limit`` naming the largest body force that meets it."""
+    name = entry["name"]
+    per_force = k_stokes * throat / (viscosity**2 * porosity)
+    numbers = [per_force * b for b in entry["body_forces"]]
+    limit, warn = entry["reynolds_limit"], entry["reynolds_warning"]
+    too_high = [b for b, re_ in zip(entry["body_forces"], numbers) if re_ > limit]
+    if too_high:
+        raise SampleError(f"samples.{name}.body_forces: {', '.join(f'{b:g}' for b in too_high)} "
+                          f"N/kg give a pore Reynolds number up to {max(numbers):.3g}; allowed: "
+                          f"at most sample_defaults.reynolds_limit = {limit}, i.e. body forces "
+                          f"up to {limit / per_force:.3g} N/kg")
+    if log:
+        for b, re_ in zip(entry["body_forces"], numbers):
+            if re_ > warn:
+                log.warning("%s: b = %g N/kg gives a pore Reynolds number of %.3g, above %g: "
+                            "inertia lowers k, compare SPH with the Navier-Stokes FEM",
+                            name, b, re_, warn)
+    return numbers
+
+
+def fem_reference(cells, record, entry, fem_cfg, fluid, order, navier_stokes, log=None):
+    """The sample's FEM: the Stokes ladder extrapolated (an image: its rasters, each twice
+    as fine; shapes: mesh levels media.fem.refinement apart), the Reynolds check of its body
+    forces, and k with inertia over k of Stokes at each body force on the SPH raster's (or
+    the coarsest) mesh. Lengths in m, k in m^2, times in s."""
+    from femref.media import navier_stokes_ratios, raster_ladder, shape_ladder
+
+    from .media import fem_geometry
+    first = entry["sph_resolutions"][0]
+    if record["kind"] == "image":
+        rasters = [(fem_geometry(cells[n]), cells[n].pixel_size, n) for n in record["fem_rasters"]]
+        fem = raster_ladder(rasters, fem_cfg, fluid, order, log=log)
+        fem.update(k_ladder=fem["k_rasters"], ladder=fem["rasters"], ladder_kind="rasters",
+                   observed_order=fem["raster_order"])
+        ns_geometry, spacing = rasters[0][0], cells[first].pixel_size
+    else:
+        fem = shape_ladder(cells[first], fem_cfg, fluid, order,
+                           levels=entry["fem_rasters"] + 1, log=log)
+        fem["ladder_kind"] = "mesh levels (DOFs)"
+        ns_geometry, spacing = cells[first], None
+    nu = fluid["kinematic_viscosity"]
+    fem["reynolds"] = reynolds_check(entry, fem["k_darcy"], record["porosity"],
+                                     record["throat_width"], nu, log=log)
+    fem["navier_stokes"] = navier_stokes_ratios(ns_geometry, fem_cfg, fluid, order,
+                                                entry["body_forces"], navier_stokes,
+                                                spacing=spacing, log=log)
+    fem["stokes_wall_s"] = fem["wall_s"]
+    fem["wall_s"] += sum(e["wall_s"] for e in fem["navier_stokes"])
+    return fem
+
+
+def comparison(geometry, fem, runs, viscosity):
+    """The sample's record (``results/summary.json`` ``samples.NAME``): the SPH Darcy fit at
+    the first resolution, each SPH resolution at the first force, FEM (Stokes, extrapolated,
+    and Navier-Stokes at each force), and their differences."""
+    first = geometry["sph_resolutions"][0]
+    sweep = sorted((r for r in runs if r["resolution"] == first), key=lambda r: r["body_force"])
+    b = np.array([r["body_force"] for r in sweep])
+    u_s = np.array([r["u_superficial"] for r in sweep])
+    if b.size >= 2:
+        slope, intercept = np.polyfit(b, u_s, 1)
+        residual = u_s - (slope * b + intercept)
+        spread = np.sum((u_s - u_s.mean()) ** 2)
+        r2 = 1.0 - float(np.sum(residual**2) / spread) if spread > 0 else 1.0
+    else:
+        slope, intercept, r2 = u_s[0] / b[0], 0.0, 1.0
+    k_sph = float(viscosity * slope)
+    k_per_force = [float(viscosity * u / f) for u, f in zip(u_s, b)]
+    k_fem = fem["k_darcy"]
+    ns = fem["navier_stokes"]
+    ns_ratio = {float(e["body_force"]): e["k_ratio"] for e in ns}
+    k_ns = [k_fem * ns_ratio[float(f)] for f in b]
+    first_force = float(b[0])
+    ladder = sorted((r for r in runs if r["body_force"] == first_force),
+                    key=lambda r: r["resolution"])
+    record = {
+        "kind": geometry["kind"], "porosity": geometry["porosity"],
+        "percolates": geometry["percolates"], "flow_direction": geometry["flow_direction"],
+        "throat_spacings": geometry["throat_spacings"],
+        "body_forces": b.tolist(),
+        "reynolds": fem["reynolds"],
+        "sph": {"resolution": first, "k_darcy": k_sph, "r2": r2, "slope": float(slope),
+                "intercept": float(intercept), "k_per_force": k_per_force,
+                "u_superficial": u_s.tolist(),
+                "standard_error": float(max(r["standard_error"] for r in sweep)),
+                "standard_errors": [r["standard_error"] for r in sweep],
+                "steps": int(sum(r["steps"] for r in sweep)),
+                "wall_s": float(sum(r["wall_s"] for r in sweep))},
+        "fem": {"dofs": fem["dofs"], "k_darcy": k_fem, "k_extrapolated": k_fem,
+                "extrapolation_error": fem["k_extrapolation_error"],
+                "observed_order": fem.get("raster_order", fem.get("observed_order")),
+                "k_ladder": fem["k_ladder"], "ladder": fem["ladder"],
+                "k_navier_stokes": k_ns, "wall_s": fem["wall_s"]},
+        "k_rel_diff": (k_sph - k_fem) / k_fem,
+        "k_rel_diff_navier_stokes": [(k - kn) / kn for k, kn in zip(k_per_force, k_ns)],
+        "extrapolation_rel_error": fem["k_extrapolation_error"] / k_fem,
+        "resolution_check": [
+            {"resolution": r["resolution"], "body_force": r["body_force"],
+             "k_darcy": r["k_darcy"], "k_rel_diff": (r["k_darcy"] - k_fem) / k_fem,
+             "k_rel_diff_navier_stokes": (r["k_darcy"] - k_ns[0]) / k_ns[0],
+             "standard_error": r["standard_error"], "steps": r["steps"],
+             "wall_s": r["wall_s"]} for r in ladder],
+    }
+    return record
+
+
+def add_entry(path, entry):
+    """Append ``entry`` to the samples list of the YAML file ``path`` (created if missing);
+    refuses a name the file already has."""
+    path = Path(path)
+    data = yaml.safe_load(path.read_text()) if path.exists() else None
+    data = data or {}
+    samples = data.setdefault("samples", [])
+    if any(s.get("name") == entry["name"] for s in samples):
+        raise SampleError(f"samples: an entry named {entry['name']!r} is already in {path}; "
+                          f"choose another --name, or edit that file")
+    samples.append(entry)
+    path.write_text("# Samples added by `bash workflow/run.sh sample` (README: Your own "
+                    "sample).\n" + yaml.safe_dump(data, sort_keys=False))
+    return path
+
+
+def main(argv=None):
+    """``python -m porescale.samples IMAGE --pixel-size M [...]``: write the entry, print its
+    name (what ``bash workflow/run.sh sample`` runs)."""
+    parser = argparse.ArgumentParser(description=main.__doc__)
+    parser.add_argument("image", help="image file (PNG, TIFF, VTK, .npy; raw needs a config "
+                                      "entry)")
+    parser.add_argument("--pixel-size", type=float, required=True, help="pixel size [m]")
+    group = parser.add_mutually_exclusive_group()
+    group.add_argument("--porosity", type=float, help="threshold at this pore fraction")
+    group.add_argument("--threshold", type=float, help="gray value separating solid and pore")
+    parser.add_argument("--solid", choices=("bright", "dark"), default="bright",
+                        help="which phase is solid (default bright)")
+    parser.add_argument("--name", help="sample name (default: from the file name)")
+    parser.add_argument("--resolution", type=int, help="SPH particles across the flow "
+                                                       "direction (default: the image's)")
+    parser.add_argument("--flow-direction", choices=("x", "y"), default="x")
+    parser.add_argument("--periodicity", choices=PERIODICITY, default="mirror")
+    parser.add_argument("--config", default="config/samples.yaml",
+                        help="YAML file the entry is added to (default config/samples.yaml)")
+    args = parser.parse_args(argv)
+    name = args.name or re.sub(r"[^a-z0-9_]", "_", Path(args.image).stem.lower())
+    if not name or not name[0].isalpha():
+        name = "sample_" + name
+    entry = {"name": name, "image": args.image, "pixel_size": args.pixel_size,
+             "solid": args.solid, "flow_direction": args.flow_direction,
+             "periodicity": args.periodicity}
+    if args.porosity is not None:
+        entry["porosity"] = args.porosity
+    if args.threshold is not None:
+        entry["threshold"] = args.threshold
+    if args.resolution:
+        entry["sph_resolutions"] = [args.resolution]
+    try:
+        with open(Path(__file__).resolve().parent.parent / "config" / "config.yaml") as f:
+            base = yaml.safe_load(f)
+        trial = entry_settings(entry, base["sample_defaults"])
+        if "sph_resolutions" not in entry:
+            field, _, _, _ = prepare_image(trial)
+            entry["sph_resolutions"] = [int(field.shape[1])]
+            trial["sph_resolutions"] = entry["sph_resolutions"]
+        problems = entry_problems({"samples": [entry], "sample_defaults":
+                                   base["sample_defaults"]})
+        if problems:
+            raise SampleError("; ".join(problems))
+        add_entry(args.config, entry)
+    except SampleError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    print(name)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,16 @@
+"""Snakemake job: the FEM reference of a user's sample: the Stokes ladder extrapolated, the
+Reynolds check of its body forces, and k with inertia at each (porescale.samples)."""
+
+from porescale import io, jobs, samples
+from porescale.media_jobs import exit_on_medium_error
+
+smk = snakemake  # noqa: F821
+log = jobs.setup_logging(smk.log[0])
+p = smk.params
+record = io.read_json(smk.input.geometry)
+needed = set(record.get("fem_rasters", [])) | {p.entry["sph_resolutions"][0]}
+cells = {n: samples.load_cell(smk.input.cells, n) for n in needed}
+with exit_on_medium_error(log):
+    fem = samples.fem_reference(cells, record, p.entry, p.fem, p.fluid, p.order,
+                                p.navier_stokes, log=log)
+io.write_json(smk.output.record, fem)
