@@ -8,6 +8,12 @@ from porescale import config as study_config
 configfile: str(Path(workflow.basedir) / "config" / "config.yaml")
 
 
+# the user's own samples, written by `bash workflow/run.sh sample` (README: Your own sample)
+if (Path(workflow.basedir) / "config" / "samples.yaml").exists():
+
+    configfile: str(Path(workflow.basedir) / "config" / "samples.yaml")
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/sph.smk"
 include: "workflow/rules/validation.smk"

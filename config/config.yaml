@@ -364,6 +364,9 @@ sample_defaults:
   edge_mismatch_limit: 2.0       # largest edge difference of a periodic image, over the
                                  # mean difference of neighbouring columns (rows) [1], > 0
   smoothing_sigma: 0.0           # [m], >= 0
+  # blur [pixels] of a segmented image's smooth interpretation, the FEM's reference beside
+  # its staircase: the indicator blurred, thresholded at the image's porosity; > 0 (D53)
+  interpretation_sigma: 1.0
   solid: bright                  # bright or dark
   reynolds_warning: 1.0          # pore Reynolds number u_intrinsic w / nu (w the narrowest
                                  # throat) above which the log warns [1], > 0

@@ -71,3 +71,10 @@ media:
   average_time: 0.05
   min_average_time: 0.03
   fem: {size: 5.0e-5, surface_size: 2.5e-5, corner_size: 5.0e-6}
+# one user sample (porescale.samples): a 32-pixel PNG of three discs of a periodic packing
+samples:
+  - name: discs
+    image: tests/data/discs_32.png
+    pixel_size: 3.125e-5
+    periodicity: periodic
+    sph_resolutions: [32]

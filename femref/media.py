@@ -81,10 +81,11 @@ def disc_levels(geometry, fem_cfg, fluid, order, log=None):
             "force_balance_rel": fine["force_balance_rel"]}
 
 
-def shape_ladder(geometry, fem_cfg, fluid, order, levels=3, log=None):
-    """k of a medium of exact shapes on ``levels`` meshes, each media.fem.refinement finer
-    than the one before, extrapolated (Richardson); returns the record's FEM entries."""
-    ladder = [solve_medium(geometry, fem_cfg, fluid, order,
+def shape_ladder(geometry, fem_cfg, fluid, order, levels=3, spacing=None, log=None):
+    """k of a fixed geometry (exact shapes, or an image's pixel rectangles of size
+    ``spacing`` [m]) on ``levels`` meshes, each media.fem.refinement finer than the one
+    before, extrapolated (Richardson); returns the record's FEM entries."""
+    ladder = [solve_medium(geometry, fem_cfg, fluid, order, spacing=spacing,
                            refinement=fem_cfg["refinement"] ** k, log=log)
               for k in range(levels)]
     ks = [m["k_darcy"] for m in ladder]

@@ -637,6 +637,7 @@ properties:
           periodicity: {$ref: "#/properties/sample_defaults/properties/periodicity"}
           edge_mismatch_limit: {$ref: "#/properties/sample_defaults/properties/edge_mismatch_limit"}
           smoothing_sigma: {$ref: "#/properties/sample_defaults/properties/smoothing_sigma"}
+          interpretation_sigma: {$ref: "#/properties/sample_defaults/properties/interpretation_sigma"}
           solid: {$ref: "#/properties/sample_defaults/properties/solid"}
           reynolds_warning: {$ref: "#/properties/sample_defaults/properties/reynolds_warning"}
           reynolds_limit: {$ref: "#/properties/sample_defaults/properties/reynolds_limit"}
@@ -646,7 +647,8 @@ properties:
     type: object
     additionalProperties: false
     required: [flow_direction, body_forces, sph_resolutions, fem_rasters, min_throat_spacings,
-               periodicity, edge_mismatch_limit, smoothing_sigma, solid, reynolds_warning,
+               periodicity, edge_mismatch_limit, smoothing_sigma, interpretation_sigma, solid,
+               reynolds_warning,
                reynolds_limit, memory]
     properties:
       flow_direction: {enum: [x, y], default: x, unit: "-",
@@ -675,6 +677,8 @@ properties:
                             description: "largest difference of opposite edges over the mean difference of neighbouring columns (rows) of a periodic image"}
       smoothing_sigma: {$ref: "#/$defs/nonnegative", default: 0.0, unit: "m",
                         description: "standard deviation of the periodic Gaussian blur before thresholding"}
+      interpretation_sigma: {$ref: "#/$defs/positive", default: 1.0, unit: "pixels",
+                             description: "standard deviation of the blur that makes the smooth interpretation of a segmented image (the FEM's reference beside its staircase), thresholded at the image's porosity"}
       solid: {enum: [bright, dark], default: bright, unit: "-",
               description: "which phase of an image is solid: the bright (larger) or the dark values"}
       reynolds_warning: {$ref: "#/$defs/positive", default: 1.0, unit: "1",

@@ -24,148 +24,14 @@ throat is narrower than that. The target diameter is derived from the Berea mode
 times its mean solid chord length (the mean chord of a disc of diameter d is pi d / 4), so
 the grains are "of the same scale"; the disc count that best fits the porosity sets the
 exact diameter (``random_cylinders``).
-
-Percolation and throats are measured on the periodic lattice: the pore space percolates in x
-if one connected pore cluster of the 3 x 3 tiled image joins its left and right edges
-(a path through three periods). The narrowest throat is 2 r_c, with r_c the largest radius
-such that the pore pixels at least r_c from the solid still percolate (the critical
-diameter of a sphere squeezed through the medium, as in mercury intrusion).
+(Percolation and throats: porescale.pore_space.)
 """
 
 import math
-from pathlib import Path
-
 import numpy as np
-from scipy import ndimage
 
 from .geometry import Circle, ImageCell, PeriodicCell, narrowest_gap
-
-
-class MediumError(ValueError):
-    """A medium cannot be built as configured (missing data, no percolation, ...)."""
-
-
-def read_vtk_image(path):
-    """2D image from a legacy ASCII VTK STRUCTURED_POINTS file: (array [ny, nx], header).
-
-    Exactly one of the three dimensions must be 1. Values are returned as int, row 0 the
-    first row of the file (x fastest)."""
-    path = Path(path)
-    if not path.is_file():
-        raise MediumError(f"image file {str(path)!r} does not exist; set media.berea.image "
-                          f"to a legacy VTK STRUCTURED_POINTS file")
-    try:
-        text = path.read_text()
-    except (OSError, UnicodeDecodeError) as err:
-        raise MediumError(f"image file {str(path)!r} cannot be read as text: {err}") from err
-    lines = text.splitlines()
-    header, start = {}, None
-    for k, line in enumerate(lines[:40]):
-        words = line.split()
-        if not words:
-            continue
-        key = words[0].upper()
-        if key in ("DATASET", "DIMENSIONS", "SPACING", "ORIGIN", "POINT_DATA", "SCALARS"):
-            header[key] = words[1:]
-        if key == "LOOKUP_TABLE":
-            start = k + 1
-            break
-    problems = []
-    if header.get("DATASET", [""])[0].upper() != "STRUCTURED_POINTS":
-        problems.append("no 'DATASET STRUCTURED_POINTS' line")
-    if "DIMENSIONS" not in header or len(header["DIMENSIONS"]) != 3:
-        problems.append("no 'DIMENSIONS nx ny nz' line")
-    if start is None:
-        problems.append("no 'LOOKUP_TABLE' line before the data")
-    if problems:
-        raise MediumError(f"image file {str(path)!r} is not a legacy VTK STRUCTURED_POINTS "
-                          f"image: {'; '.join(problems)}")
-    try:
-        dims = [int(v) for v in header["DIMENSIONS"]]
-        values = np.array(" ".join(lines[start:]).split(), dtype=float)
-    except ValueError as err:
-        raise MediumError(f"image file {str(path)!r}: non-numeric header or data ({err})") \
-            from err
-    if sorted(dims)[0] != 1 or sorted(dims)[1] < 2:
-        raise MediumError(f"image file {str(path)!r}: DIMENSIONS {dims} is not a 2D section; "
-                          f"allowed: exactly one dimension equal to 1")
-    if values.size != math.prod(dims):
-        raise MediumError(f"image file {str(path)!r}: {values.size} values for DIMENSIONS "
-                          f"{dims} (expected {math.prod(dims)}); the file is truncated or "
-                          f"malformed")
-    if not np.all(values == np.round(values)):
-        raise MediumError(f"image file {str(path)!r}: the values are not integer phase codes")
-    nx, ny = [d for d in dims if d != 1][:2] if dims.count(1) == 1 else (max(dims), 1)
-    return values.astype(np.int64).reshape(ny, nx), header
-
-
-def percolates_x(pore):
-    """True if the pore pixels (True) of a periodic image connect across it in x."""
-    tiled = np.tile(pore, (3, 3))
-    labels, _ = ndimage.label(tiled)          # 4-connectivity: pixels share an edge
-    left = set(np.unique(labels[:, 0])) - {0}
-    right = set(np.unique(labels[:, -1])) - {0}
-    return bool(left & right)
-
-
-def pore_distance(pore):
-    """Distance [pixels] of each pore pixel to the nearest solid pixel, periodic."""
-    ny, nx = pore.shape
-    tiled = ndimage.distance_transform_edt(np.tile(pore, (3, 3)))
-    return tiled[ny:2 * ny, nx:2 * nx]
-
-
-def throat_width(pore):
-    """Narrowest throat [pixels] of the x-percolating pore space: 2 r_c, r_c the largest
-    distance to the solid at which the pore pixels still percolate (0 if none)."""
-    if not percolates_x(pore):
-        return 0.0
-    dist = pore_distance(pore)
-    levels = np.unique(dist[pore])
-    lo, hi = 0, len(levels) - 1               # levels[lo] percolates; find the largest
-    while lo < hi:
-        mid = (lo + hi + 1) // 2
-        if percolates_x(dist >= levels[mid]):
-            lo = mid
-        else:
-            hi = mid - 1
-    # a pixel centre at distance r from the nearest solid pixel centre leaves r - 1/2 of
-    # free space to the solid's face on each side
-    return float(2.0 * levels[lo] - 1.0)
-
-
-def mean_chord(solid):
-    """Mean chord length [pixels] of the solid phase along x and y (periodic)."""
-    lengths = []
-    for img in (solid, solid.T):
-        for row in img:
-            if row.all():
-                lengths.append(row.size)
-                continue
-            if not row.any():
-                continue
-            start = int(np.flatnonzero(~row)[0])
-            rolled = np.roll(row, -start)      # begins with pore, so runs do not wrap
-            edges = np.flatnonzero(np.diff(np.concatenate([[0], rolled.astype(np.int8),
-                                                           [0]])))
-            lengths.extend((edges[1::2] - edges[::2]).tolist())
-    return float(np.mean(lengths)) if lengths else 0.0
-
-
-def _resample_periodic(field, n_out):
-    """Bilinear periodic resampling of a square field onto n_out x n_out pixel centres."""
-    n_in = field.shape[0]
-    # output pixel centres, in input pixel units (input pixel k centred at k + 1/2)
-    coords = (np.arange(n_out) + 0.5) * n_in / n_out - 0.5
-    yy, xx = np.meshgrid(coords, coords, indexing="ij")
-    return ndimage.map_coordinates(field, [yy, xx], order=1, mode="grid-wrap")
-
-
-def threshold_to_porosity(field, porosity):
-    """Binary solid image (True = solid) from a grain-indicator field: the (1 - porosity)
-    fraction of pixels with the largest values is solid."""
-    level = np.quantile(field, porosity)
-    return field > level, float(level)
+from .pore_space import MediumError, mean_chord, percolates_x, throat_width
 
 
 def check_medium(solid, name, resolution, min_throat_spacings,
@@ -188,35 +54,47 @@ def check_medium(solid, name, resolution, min_throat_spacings,
     return throat
 
 
+def berea_entry(image, voxel_size, window_origin, cell_size, smoothing_sigma, porosity,
+                name="berea", defaults=None):
+    """The Berea model as a sample entry (porescale.samples): the cell-size window of the
+    section's grain label (1; pores 0), taken as periodic, smoothed, and thresholded at the
+    target porosity on each lattice."""
+    n_window = int(round(cell_size / voxel_size))
+    entry = dict(defaults or {})
+    entry.update(name=name, image=str(image), format="vtk", pixel_size=voxel_size,
+                 window={"origin": [int(v) for v in window_origin], "size": [n_window] * 2},
+                 labels={"solid": 1, "pore": 0}, porosity=porosity,
+                 smoothing_sigma=smoothing_sigma, periodicity="wrap", flow_direction="x",
+                 edge_mismatch_limit=math.inf, solid="bright", config_key="media.berea")
+    return entry
+
+
 def berea_model(image, voxel_size, window_origin, cell_size, smoothing_sigma, porosity,
                 resolution, min_throat_spacings, name="berea"):
-    """The Berea model cell and its intermediate images.
+    """The Berea model cell and its intermediate images: :func:`berea_entry` made into a
+    cell by the sample pipeline (porescale.samples, steps 1-7).
 
     image: path of the section; voxel_size [m]; window_origin (column, row) [pixels];
     cell_size [m]; smoothing_sigma [m]; porosity target; resolution: pixels (= SPH
     particles) across the cell. Returns (ImageCell, stages dict of arrays and numbers).
     """
-    raw, _ = read_vtk_image(image)
-    grain = raw == 1
-    n_window = int(round(cell_size / voxel_size))
-    c0, r0 = (int(v) for v in window_origin)
-    ny, nx = grain.shape
-    if not (0 <= c0 and 0 <= r0 and c0 + n_window <= nx and r0 + n_window <= ny):
-        raise MediumError(f"{name}: window of {n_window} pixels ({cell_size} m at voxel size "
-                          f"{voxel_size} m) at origin ({c0}, {r0}) does not fit the "
-                          f"{nx} x {ny} section; allowed origins: 0..{nx - n_window}, "
-                          f"0..{ny - n_window}")
-    window = grain[r0:r0 + n_window, c0:c0 + n_window]
-    smooth = ndimage.gaussian_filter(window.astype(float), smoothing_sigma / voxel_size,
-                                     mode="wrap")
-    field = _resample_periodic(smooth, resolution)
-    solid, level = threshold_to_porosity(field, porosity)
-    cell = ImageCell(solid, cell_size / resolution, name=name)
+    from .samples import SampleError, image_raster, prepare_image
+
+    entry = berea_entry(image, voxel_size, window_origin, cell_size, smoothing_sigma,
+                        porosity, name)
+    try:
+        smooth, pixel, level, record = prepare_image(entry, root=".")
+    except SampleError as err:
+        raise MediumError(str(err)) from err
+    cell, level = image_raster(smooth, pixel, level, entry, resolution,
+                               record["threshold_porosity"])
     throat = check_medium(cell.solid, name, resolution, min_throat_spacings)
-    stages = {"section": grain, "window": window, "smoothed": smooth, "binary": cell.solid,
-              "threshold": level, "window_pixels": n_window,
-              "section_porosity": float(1.0 - grain.mean()),
-              "window_porosity": float(1.0 - window.mean()),
+    stages = {"section": record["stages"]["image"] == 1,
+              "window": record["stages"]["window"] == 1, "smoothed": smooth,
+              "binary": cell.solid, "threshold": level,
+              "window_pixels": record["window_shape"][1],
+              "section_porosity": record["image_porosity_labels"],
+              "window_porosity": record["window_porosity"],
               "porosity": cell.porosity, "throat_spacings": throat,
               "mean_chord": mean_chord(cell.solid) * cell.pixel_size,
               "diagonals_closed": cell.closed}

@@ -234,6 +234,9 @@ def sample_figure(record, particles_path, name):
                color="0.85", label="FEM extrapolation error")
     ax.axhline(f["k_navier_stokes"][0], color="k", ls="--", lw=1,
                label=f"FEM Navier-Stokes at b = {b[0]:g} N/kg")
+    if "k_pixels" in f:
+        ax.axhline(f["k_pixels"], color="C3", ls="-.", lw=1,
+                   label="FEM on the pixel staircase (Stokes)")
     ax.set_xscale("log", base=2)
     ax.set_xticks(n, [str(v) for v in n])
     ax.set_xlabel("SPH particles across the flow direction")

@@ -646,6 +646,8 @@ def sample_rows(name, m):
             f"{m['throat_spacings'][str(s['resolution'])]:.1f}", s["resolution"],
             num(s["k_darcy"], 5), f"{s['r2']:.5f}", num(f["k_darcy"], 5),
             pct(m["extrapolation_rel_error"], 2), pct(m["k_rel_diff"], 2, "+"),
+            num(f["k_pixels"], 5) if "k_pixels" in f else "-",
+            pct(m["k_rel_diff_pixels"], 2, "+") if "k_rel_diff_pixels" in m else "-",
             ", ".join(pct(d, 2, "+") for d in m["k_rel_diff_navier_stokes"]),
             ", ".join(f"{r:.2g}" for r in m["reynolds"]),
             f"{s['wall_s']:.0f}", f"{f['wall_s']:.1f}"]
@@ -673,9 +675,14 @@ def samples_section(summary, figures):
         "SPH-FEM difference and the FEM extrapolation error side by side.</p>"
         + table(["sample", "kind", "flow", "porosity", "throat [dx]", "SPH across",
                  "k SPH [m^2]", "R^2", "k FEM [m^2]", "FEM extrapolation error",
-                 "SPH - FEM (Stokes)", "SPH - FEM with inertia, per b", "Re per b",
-                 "SPH wall [s]", "FEM wall [s]"], rows,
-                "k_darcy = nu x the slope of the superficial velocity against b; "
+                 "SPH - FEM (Stokes)", "k FEM, pixel staircase [m^2]", "SPH - FEM staircase",
+                 "SPH - FEM with inertia, per b", "Re per b", "SPH wall [s]", "FEM wall [s]"],
+                rows,
+                "k_darcy = nu x the slope of the superficial velocity against b; k FEM: "
+                "extrapolated, of the exact shapes, of a smooth field's iso-line, or of a "
+                "segmented image's smooth interpretation, with the FEM on its pixel "
+                "staircase beside it (SPH smooths over the pixel corners; the two FEM values "
+                "bound what the image says); "
                 "differences (k_SPH - k_FEM) / k_FEM; Re = u_intrinsic w / nu of the Stokes "
                 "FEM, w the narrowest throat.")
         + table(["sample", "SPH across", "b [N/kg]", "k SPH [m^2]", "standard error",

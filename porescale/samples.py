@@ -38,7 +38,7 @@ import yaml
 from scipy import ndimage
 
 from .geometry import Circle, ImageCell, PeriodicCell, Rectangle, narrowest_gap
-from .media import MediumError, mean_chord, percolates_x, read_vtk_image, throat_width
+from .pore_space import MediumError, mean_chord, percolates_x, read_vtk_image, throat_width
 
 NAME_PATTERN = re.compile(r"^[a-z][a-z0-9_]*$")
 FORMATS = {".png": "png", ".tif": "tiff", ".tiff": "tiff", ".raw": "raw", ".vtk": "vtk",
@@ -51,6 +51,12 @@ RASTER_REFINEMENT = 2
 class SampleError(MediumError):
     """A sample entry cannot be made into a cell: the message names the key, the value and
     the remedy."""
+
+
+def _key(entry):
+    """The configuration key an entry's messages name (samples.NAME, or the section a study
+    medium comes from)."""
+    return entry.get("config_key", f"samples.{entry['name']}")
 
 
 def entry_settings(entry, defaults):
@@ -67,17 +73,16 @@ def image_format(entry):
         return fmt
     suffix = Path(entry["image"]).suffix.lower()
     if suffix not in FORMATS:
-        raise SampleError(f"samples.{entry['name']}.image = {entry['image']!r}: the suffix "
+        raise SampleError(f"{_key(entry)}.image = {entry['image']!r}: the suffix "
                           f"{suffix!r} names no known format; allowed: "
-                          f"{', '.join(sorted(FORMATS))}, or set samples.{entry['name']}.format")
+                          f"{', '.join(sorted(FORMATS))}, or set {_key(entry)}.format")
     return FORMATS[suffix]
 
 
 def read_image(entry, root="."):
     """The entry's image as a 2D array, row 0 at y = 0 (see the module's step 1)."""
-    name = entry["name"]
     path = Path(root) / entry["image"]
-    key = f"samples.{name}.image"
+    key = f"{_key(entry)}.image"
     if not path.is_file():
         raise SampleError(f"{key} = {entry['image']!r}: the file {str(path)!r} does not exist; "
                           f"give the path of the image, relative to the project root")
@@ -92,14 +97,14 @@ def read_image(entry, root="."):
         elif fmt == "raw":
             raw = entry.get("raw")
             if not raw:
-                raise SampleError(f"samples.{name}.raw is missing; a raw image needs "
+                raise SampleError(f"{_key(entry)}.raw is missing; a raw image needs "
                                   f"raw: {{shape: [rows, columns], dtype: uint8}}")
             rows, cols = raw["shape"]
             dtype = np.dtype(raw.get("dtype", "uint8"))
             values = np.fromfile(path, dtype=dtype)
             if values.size != rows * cols:
                 raise SampleError(f"{key} = {entry['image']!r}: {values.size} values of dtype "
-                                  f"{dtype} for samples.{name}.raw.shape = [{rows}, {cols}] "
+                                  f"{dtype} for {_key(entry)}.raw.shape = [{rows}, {cols}] "
                                   f"(expected {rows * cols}); fix the shape or the dtype")
             values = values.reshape(rows, cols)
         elif fmt == "vtk":
@@ -131,8 +136,8 @@ def cut_window(values, entry):
     (c0, r0), (nc, nr) = window["origin"], window.get("size", [values.shape[1],
                                                                values.shape[0]])
     rows, cols = values.shape
-    if not (c0 + nc <= cols and r0 + nr <= rows):
-        raise SampleError(f"samples.{entry['name']}.window: origin ({c0}, {r0}) and size "
+    if not (0 <= c0 and 0 <= r0 and c0 + nc <= cols and r0 + nr <= rows):
+        raise SampleError(f"{_key(entry)}.window: origin ({c0}, {r0}) and size "
                           f"({nc}, {nr}) do not fit the {cols} x {rows} image; allowed: "
                           f"origin + size <= ({cols}, {rows})")
     return values[r0:r0 + nr, c0:c0 + nc]
@@ -141,7 +146,6 @@ def cut_window(values, entry):
 def solid_field(values, entry):
     """(field, level, how): the solid indicator or grayscale field, larger = more solid, and
     the level it is thresholded at (None: at the quantile of ``porosity``)."""
-    name = entry["name"]
     labels = entry.get("labels")
     porosity, threshold = entry.get("porosity"), entry.get("threshold")
     dark = entry.get("solid", "bright") == "dark"
@@ -150,11 +154,11 @@ def solid_field(values, entry):
         missing = [k for k in ("solid", "pore") if labels[k] not in distinct]
         if missing:
             raise SampleError(
-                f"samples.{name}.labels: {', '.join(f'{k} = {labels[k]!r}' for k in missing)} "
+                f"{_key(entry)}.labels: {', '.join(f'{k} = {labels[k]!r}' for k in missing)} "
                 f"not found in the image; its values are {_few(distinct)}")
         other = np.setdiff1d(distinct, [labels["solid"], labels["pore"]])
         if other.size:
-            raise SampleError(f"samples.{name}.labels: the image also holds the values "
+            raise SampleError(f"{_key(entry)}.labels: the image also holds the values "
                               f"{_few(other)}, which are neither the solid ({labels['solid']}) "
                               f"nor the pore ({labels['pore']}) label; allowed: an image of "
                               f"those two labels only")
@@ -165,12 +169,12 @@ def solid_field(values, entry):
         field = (values == solid_value).astype(float)
         return field, (None if porosity is not None else 0.5), "two-phase"
     if distinct.size < 2:
-        raise SampleError(f"samples.{name}.image: every pixel has the value {distinct[0]}; "
+        raise SampleError(f"{_key(entry)}.image: every pixel has the value {distinct[0]}; "
                           f"allowed: an image with both solid and pore")
     if threshold is None and porosity is None:
-        raise SampleError(f"samples.{name}: a grayscale image ({distinct.size} distinct "
-                          f"values, {_few(distinct)}) needs samples.{name}.threshold (the "
-                          f"value that separates solid from pore) or samples.{name}.porosity "
+        raise SampleError(f"{_key(entry)}: a grayscale image ({distinct.size} distinct "
+                          f"values, {_few(distinct)}) needs {_key(entry)}.threshold (the "
+                          f"value that separates solid from pore) or {_key(entry)}.porosity "
                           f"(the pore fraction to threshold at)")
     field = values.astype(float)
     if dark:
@@ -214,14 +218,14 @@ def resample_periodic(field, shape_out):
     return ndimage.map_coordinates(field, [yy, xx], order=1, mode="grid-wrap")
 
 
-def raster_shape(field_shape, resolution, name):
+def raster_shape(field_shape, resolution, entry):
     """(rows, columns) of the lattice with ``resolution`` pixels across x for a field of
     ``field_shape``; the rows must come out whole."""
     rows, cols = field_shape
     exact = rows * resolution / cols
     if abs(exact - round(exact)) > 1e-9:
         step = cols // math.gcd(rows, cols)
-        raise SampleError(f"samples.{name}: resolution {resolution} gives {exact:g} lattice "
+        raise SampleError(f"{_key(entry)}: resolution {resolution} gives {exact:g} lattice "
                           f"rows for a cell of {cols} x {rows} image pixels; allowed: "
                           f"multiples of {step}")
     return int(round(exact)), resolution
@@ -229,8 +233,8 @@ def raster_shape(field_shape, resolution, name):
 
 def prepare_image(entry, root="."):
     """Steps 1-6 of the module: (field on the image's pixels, flow along x; its pixel size
-    [m]; the threshold level (None: porosity quantile); a record of what was done)."""
-    name = entry["name"]
+    [m]; the threshold level (None: at the quantile of ``record["threshold_porosity"]``);
+    a record of what was done, whose ``staircase`` is a segmented image's own pixels)."""
     values = read_image(entry, root)
     window = cut_window(values, entry)
     field, level, how = solid_field(window, entry)
@@ -239,22 +243,45 @@ def prepare_image(entry, root="."):
     limit = entry["edge_mismatch_limit"]
     periodicity = entry["periodicity"]
     if periodicity == "periodic" and max(mismatch.values()) > limit:
-        raise SampleError(f"samples.{name}.periodicity = 'periodic': the opposite edges of the "
+        raise SampleError(f"{_key(entry)}.periodicity = 'periodic': the opposite edges of the "
                           f"window differ {mismatch['x']:.2f} (x) and {mismatch['y']:.2f} (y) "
                           f"times as much as neighbouring columns and rows inside it; allowed: "
-                          f"at most samples.{name}.edge_mismatch_limit = {limit}. Use "
+                          f"at most {_key(entry)}.edge_mismatch_limit = {limit}. Use "
                           f"periodicity: mirror for a sample that is not periodic")
     if periodicity == "mirror":
         field = mirrored(field)
     if entry["flow_direction"] == "y":
         field = field.T
+    segmented = how in ("labels", "two-phase")
     sigma = entry.get("smoothing_sigma", 0.0) or 0.0
-    if sigma > 0:
-        field = ndimage.gaussian_filter(field, sigma / entry["pixel_size"], mode="wrap")
+    if segmented and entry.get("porosity") is not None and sigma <= 0:
+        raise SampleError(f"{_key(entry)}.porosity = {entry['porosity']} is not allowed on a "
+                          f"segmented image without smoothing (its porosity is its own, "
+                          f"{1.0 - binary.mean():.4f}); allowed: leave porosity unset, or "
+                          f"give {_key(entry)}.smoothing_sigma > 0 to threshold the smoothed "
+                          f"image at that porosity")
     record = {"image_shape": list(values.shape), "window_shape": list(window.shape),
               "segmentation": how, "edge_mismatch": mismatch, "periodicity": periodicity,
               "window_porosity": float(1.0 - binary.mean()),
-              "image_porosity": float(1.0 - binary.mean()) if window is values else None}
+              "threshold_porosity": entry.get("porosity"),
+              # not written to the record file: the arrays of the steps, for figures
+              "stages": {"image": values, "window": window}}
+    if segmented and sigma <= 0:
+        # a segmented image is read as the smooth shape its pixels digitise: the indicator
+        # blurred by interpretation_sigma pixels, thresholded at the image's porosity; its
+        # staircase is kept for the FEM's literal reading beside it (D53)
+        record["staircase"] = field > 0.5
+        record["geometry"] = "segmented, smooth interpretation"
+        record["interpretation_sigma"] = entry["interpretation_sigma"]
+        record["threshold_porosity"] = float(1.0 - record["staircase"].mean())
+        field = ndimage.gaussian_filter(field, entry["interpretation_sigma"], mode="wrap")
+        level = None
+    else:
+        record["geometry"] = "smooth field"
+        if sigma > 0:
+            field = ndimage.gaussian_filter(field, sigma / entry["pixel_size"], mode="wrap")
+    if entry.get("labels"):
+        record["image_porosity_labels"] = float(np.mean(values == entry["labels"]["pore"]))
     return field, entry["pixel_size"], level, record
 
 
@@ -262,13 +289,14 @@ def _quantile_solid(field, porosity):
     return field > np.quantile(field, porosity)
 
 
-def image_raster(field, pixel_size, level, entry, resolution):
+def image_raster(field, pixel_size, level, entry, resolution, porosity=None):
     """The image sample on the lattice of ``resolution`` pixels across (flow) x, as an
-    ``ImageCell``, and the threshold level used there."""
-    shape = raster_shape(field.shape, resolution, entry["name"])
+    ``ImageCell`` (the field resampled bilinearly, thresholded at ``level``, or where
+    ``level`` is None at the quantile of ``porosity``), and the level used there."""
+    shape = raster_shape(field.shape, resolution, entry)
     fine = resample_periodic(field, shape) if shape != field.shape else field
     if level is None:
-        level = float(np.quantile(fine, entry["porosity"]))
+        level = float(np.quantile(fine, porosity))
     cell_x = field.shape[1] * pixel_size
     return ImageCell(fine > level, cell_x / resolution, name=entry["name"]), float(level)
 
@@ -295,13 +323,13 @@ def shapes_cell(entry):
         # make periodic
         if isinstance(solid, Circle) and any(
                 abs(v - side) < tol for v, side in ((x0, 0.0), (x1, lx), (y0, 0.0), (y1, ly))):
-            raise SampleError(f"samples.{entry['name']}.shapes.{k}: {entry['shapes'][k]} "
+            raise SampleError(f"{_key(entry)}.shapes.{k}: {entry['shapes'][k]} "
                               f"touches a side of the cell in a single point; allowed: "
                               f"circles that cross a side or stay clear of it")
     try:
         return PeriodicCell(float(lx), float(ly), tuple(solids), name=entry["name"])
     except ValueError as err:
-        raise SampleError(f"samples.{entry['name']}.shapes: {err}") from err
+        raise SampleError(f"{_key(entry)}.shapes: {err}") from err
 
 
 def lattice_solid(cell, resolution):
@@ -337,25 +365,27 @@ def memory_estimate(kind, sph_points, fem_surface_cells, model):
                             * fem_surface_cells)}
 
 
-def fem_surface_size(kind, cell, fem_cfg, entry):
-    """Element size [m] at the solid surfaces of the FEM ladder's finest level."""
-    if kind == "image":
-        finest = entry["sph_resolutions"][0] * RASTER_REFINEMENT ** entry["fem_rasters"]
-        return min(fem_cfg["surface_size"], 0.5 * cell.lx / finest)
-    return fem_cfg["surface_size"] / fem_cfg["refinement"] ** entry["fem_rasters"]
+def fem_surface_size(cell, fem_cfg, entry, rasters=None):
+    """Element size [m] at the solid surfaces of the FEM ladder's finest level (an image's
+    finest raster, pixels across in ``rasters``; else the finest mesh level)."""
+    if rasters:
+        return min(fem_cfg["surface_size"], 0.5 * cell.lx / max(rasters))
+    surface = fem_cfg["surface_size"]
+    if isinstance(cell, ImageCell):
+        surface = min(surface, 0.5 * cell.pixel_size)
+    return surface / fem_cfg["refinement"] ** entry["fem_rasters"]
 
 
-def check_geometry(cells, entry, fem_cfg, memory_limit_mb=None):
+def check_geometry(cells, entry, fem_cfg, rasters=None, memory_limit_mb=None):
     """The checks before any solve, on the SPH lattice of each resolution (``cells``:
     {resolution: cell}, the first the Darcy sweep's). Returns the geometry record's checks:
     porosity, percolates, throat_spacings per resolution, memory estimate."""
-    name = entry["name"]
     resolutions = sorted(cells)
     first = entry["sph_resolutions"][0]
     solid = lattice_solid(cells[first], first)
     pore = ~solid
     if not percolates_x(pore):
-        raise SampleError(f"samples.{name}: the pore space does not percolate in the flow "
+        raise SampleError(f"{_key(entry)}: the pore space does not percolate in the flow "
                           f"direction {entry['flow_direction']} at resolution {first} "
                           f"(porosity {pore.mean():.4f}), so no steady flow exists; allowed: "
                           f"a sample connected across the cell. Choose another window, flow "
@@ -367,14 +397,14 @@ def check_geometry(cells, entry, fem_cfg, memory_limit_mb=None):
     for n in resolutions:
         if throats[n] < minimum:
             need = math.ceil(n * minimum / max(throats[n], 1e-12))
-            raise SampleError(f"samples.{name}.sph_resolutions: the narrowest throat is "
+            raise SampleError(f"{_key(entry)}.sph_resolutions: the narrowest throat is "
                               f"{throats[n]:.2f} lattice spacings at resolution {n}; allowed: "
-                              f"at least samples.{name}.min_throat_spacings = {minimum}. A "
+                              f"at least {_key(entry)}.min_throat_spacings = {minimum}. A "
                               f"resolution of about {need} would resolve it")
     kind = "image" if "image" in entry else "shapes"
     finest = max(resolutions)
     rows, cols = lattice_solid(cells[finest], finest).shape
-    surface = fem_surface_size(kind, cells[first], fem_cfg, entry)
+    surface = fem_surface_size(cells[first], fem_cfg, entry, rasters)
     memory = memory_estimate(kind, rows * cols, cells[first].lx * cells[first].ly / surface**2,
                              entry["memory"])
     limit = memory_limit_mb or entry["memory"]["limit_fraction"] * machine_memory_mb()
@@ -382,10 +412,10 @@ def check_geometry(cells, entry, fem_cfg, memory_limit_mb=None):
         if mb > limit:
             what = ("the finest SPH resolution" if job == "sph_mb"
                     else f"the FEM's finest level (surface elements of {surface:.3g} m)")
-            raise SampleError(f"samples.{name}: {what} needs about {mb:.0f} MB, more than the "
+            raise SampleError(f"{_key(entry)}: {what} needs about {mb:.0f} MB, more than the "
                               f"{limit:.0f} MB this machine allows (sample_defaults.memory."
                               f"limit_fraction = {entry['memory']['limit_fraction']} of "
-                              f"{machine_memory_mb():.0f} MB); lower samples.{name}."
+                              f"{machine_memory_mb():.0f} MB); lower {_key(entry)}."
                               f"{'sph_resolutions' if job == 'sph_mb' else 'fem_rasters'} or "
                               f"cut a smaller window")
     cell = cells[first]
@@ -403,35 +433,48 @@ def build(entry, fem_cfg, root="."):
     name = entry["name"]
     if "image" in entry:
         field, pixel, level, record = prepare_image(entry, root)
+        record.pop("stages")
         first = entry["sph_resolutions"][0]
-        wanted = sorted(set(entry["sph_resolutions"])
-                        | {first * RASTER_REFINEMENT**k for k in range(entry["fem_rasters"] + 1)})
+        porosity = record["threshold_porosity"]
+        rasters = [first * RASTER_REFINEMENT**k for k in range(entry["fem_rasters"] + 1)]
         cells, levels = {}, {}
-        for n in wanted:
-            cells[n], levels[n] = image_raster(field, pixel, level, entry, n)
+        for n in sorted(set(entry["sph_resolutions"]) | set(rasters)):
+            cells[n], levels[n] = image_raster(field, pixel, level, entry, n, porosity)
+        staircase = record.pop("staircase", None)
+        if staircase is not None:
+            # the image's own pixels, for the FEM's literal reading
+            cells[("pixels", staircase.shape[1])] = ImageCell(
+                staircase, field.shape[1] * pixel / staircase.shape[1], name=entry["name"])
         record.update(kind="image", image=entry["image"], pixel_size=entry["pixel_size"],
                       cell_size=[cells[first].lx, cells[first].ly],
-                      threshold_levels={str(n): v for n, v in levels.items()},
-                      diagonals_closed={str(n): c.closed for n, c in cells.items()},
-                      fem_rasters=[first * RASTER_REFINEMENT**k
-                                   for k in range(entry["fem_rasters"] + 1)])
+                      image_pixels_across=int(field.shape[1]),
+                      threshold_levels={cell_tag(k): v for k, v in levels.items()},
+                      diagonals_closed={cell_tag(k): c.closed for k, c in cells.items()},
+                      fem_rasters=rasters)
     else:
         cell = shapes_cell(entry)
         cells = {n: cell for n in entry["sph_resolutions"]}
         record = {"kind": "shapes", "cell_size": [cell.lx, cell.ly],
                   "shapes": len(cell.solids), "narrowest_gap": narrowest_gap(cell)}
     sph = {n: cells[n] for n in entry["sph_resolutions"]}
-    record.update(check_geometry(sph, entry, fem_cfg))
+    record.update(check_geometry(sph, entry, fem_cfg, rasters=record.get("fem_rasters")))
     record.update(name=name, flow_direction=entry["flow_direction"],
                   sph_resolutions=list(entry["sph_resolutions"]),
                   body_forces=list(entry["body_forces"]))
     return cells, record
 
 
+def cell_tag(key):
+    """The name of a cell of :func:`build` in its file: n64 (an SPH lattice), smooth256 (a
+    raster of a segmented image's smooth interpretation)."""
+    return f"{key[0]}{key[1]}" if isinstance(key, tuple) else f"n{key}"
+
+
 def save_cells(path, cells):
-    """Write {resolution: cell} (the output of :func:`build`) to one ``.npz``, atomically."""
-    arrays = {"resolutions": np.array(sorted(cells))}
-    for n, cell in cells.items():
+    """Write the cells of :func:`build` to one ``.npz``, atomically."""
+    arrays = {}
+    for key, cell in cells.items():
+        n = cell_tag(key).removeprefix("n")
         if isinstance(cell, ImageCell):
             arrays[f"solid_n{n}"] = cell.solid
             arrays[f"pixel_n{n}"] = np.array(cell.pixel_size)
@@ -449,10 +492,11 @@ def save_cells(path, cells):
     os.replace(tmp, path)
 
 
-def load_cell(path, resolution):
-    """The cell of one resolution written by :func:`save_cells`."""
+def load_cell(path, key):
+    """The cell of one key (an SPH resolution, or ("smooth", pixels across)) written by
+    :func:`save_cells`."""
     data = np.load(path)
-    name, n = str(data["name"]), int(resolution)
+    name, n = str(data["name"]), cell_tag(key).removeprefix("n")
     if f"solid_n{n}" in data:
         return ImageCell(data[f"solid_n{n}"], float(data[f"pixel_n{n}"]), name=name,
                          close_diagonals=False)
@@ -460,6 +504,17 @@ def load_cell(path, resolution):
     solids = ([Circle(*map(float, c)) for c in data[f"circles_n{n}"]]
               + [Rectangle(*map(float, r)) for r in data[f"rectangles_n{n}"]])
     return PeriodicCell(float(lx), float(ly), tuple(solids), name=name)
+
+
+def fem_cells(path, record, entry):
+    """The cells the sample's FEM job solves, from the file of :func:`save_cells`: the first
+    SPH lattice and (an image) the rasters of its ladder."""
+    keys = {entry["sph_resolutions"][0]}
+    if record["kind"] == "image":
+        keys |= set(record["fem_rasters"])
+        if record["geometry"].startswith("segmented"):
+            keys.add(("pixels", record["image_pixels_across"]))
+    return {k: load_cell(path, k) for k in keys}
 
 
 def entry_problems(config, root="."):
@@ -475,21 +530,18 @@ def entry_problems(config, root="."):
         seen.add(name)
         entry = entry_settings(raw, defaults)
         if ("image" in entry) == ("shapes" in entry):
-            problems.append(f"samples.{name}: give exactly one of image or shapes")
+            problems.append(f"{_key(entry)}: give exactly one of image or shapes")
             continue
         if "image" in entry:
             try:
                 field, _, _, _ = prepare_image(entry, root)
-            except SampleError as err:
-                problems.append(str(err))
-                continue
-            try:
-                raster_shape(field.shape, entry["sph_resolutions"][0], name)
+                for n in entry["sph_resolutions"]:
+                    raster_shape(field.shape, n, entry)
             except SampleError as err:
                 problems.append(str(err))
         else:
             if "cell" not in entry:
-                problems.append(f"samples.{name}.cell is missing: a shapes entry needs the "
+                problems.append(f"{_key(entry)}.cell is missing: a shapes entry needs the "
                                 f"cell size [lx, ly] in m")
                 continue
             try:
@@ -509,7 +561,7 @@ def reynolds_check(entry, k_stokes, porosity, throat, viscosity, log=None):
     limit, warn = entry["reynolds_limit"], entry["reynolds_warning"]
     too_high = [b for b, re_ in zip(entry["body_forces"], numbers) if re_ > limit]
     if too_high:
-        raise SampleError(f"samples.{name}.body_forces: {', '.join(f'{b:g}' for b in too_high)} "
+        raise SampleError(f"{_key(entry)}.body_forces: {', '.join(f'{b:g}' for b in too_high)} "
                           f"N/kg give a pore Reynolds number up to {max(numbers):.3g}; allowed: "
                           f"at most sample_defaults.reynolds_limit = {limit}, i.e. body forces "
                           f"up to {limit / per_force:.3g} N/kg")
@@ -529,14 +581,26 @@ def fem_reference(cells, record, entry, fem_cfg, fluid, order, navier_stokes, lo
     the coarsest) mesh. Lengths in m, k in m^2, times in s."""
     from femref.media import navier_stokes_ratios, raster_ladder, shape_ladder
 
-    from .media import fem_geometry
+    def fem_geometry(cell):   # what the mesher consumes: an image as its pixel rectangles
+        return cell.as_periodic_cell() if isinstance(cell, ImageCell) else cell
     first = entry["sph_resolutions"][0]
     if record["kind"] == "image":
-        rasters = [(fem_geometry(cells[n]), cells[n].pixel_size, n) for n in record["fem_rasters"]]
+        rasters = [(fem_geometry(cells[m]), cells[m].pixel_size, m) for m in record["fem_rasters"]]
         fem = raster_ladder(rasters, fem_cfg, fluid, order, log=log)
         fem.update(k_ladder=fem["k_rasters"], ladder=fem["rasters"], ladder_kind="rasters",
                    observed_order=fem["raster_order"])
-        ns_geometry, spacing = rasters[0][0], cells[first].pixel_size
+        ns_geometry, spacing = rasters[0][0], rasters[0][1]
+        key = ("pixels", record.get("image_pixels_across"))
+        if key in cells:
+            # the segmented image read literally: its pixel staircase, on mesh levels
+            pixels = cells[key]
+            staircase = shape_ladder(fem_geometry(pixels), fem_cfg, fluid, order,
+                                     levels=entry["fem_rasters"] + 1,
+                                     spacing=pixels.pixel_size, log=log)
+            fem.update(k_pixels=staircase["k_darcy"], k_pixels_ladder=staircase["k_ladder"],
+                       pixels_dofs=staircase["ladder"],
+                       k_pixels_extrapolation_error=staircase["k_extrapolation_error"])
+            fem["wall_s"] += staircase["wall_s"]
     else:
         fem = shape_ladder(cells[first], fem_cfg, fluid, order,
                            levels=entry["fem_rasters"] + 1, log=log)
@@ -594,8 +658,12 @@ def comparison(geometry, fem, runs, viscosity):
                 "extrapolation_error": fem["k_extrapolation_error"],
                 "observed_order": fem.get("raster_order", fem.get("observed_order")),
                 "k_ladder": fem["k_ladder"], "ladder": fem["ladder"],
+                **{k: fem[k] for k in ("k_pixels", "k_pixels_ladder",
+                                       "k_pixels_extrapolation_error") if k in fem},
                 "k_navier_stokes": k_ns, "wall_s": fem["wall_s"]},
         "k_rel_diff": (k_sph - k_fem) / k_fem,
+        **({"k_rel_diff_pixels": (k_sph - fem["k_pixels"]) / fem["k_pixels"]}
+           if "k_pixels" in fem else {}),
         "k_rel_diff_navier_stokes": [(k - kn) / kn for k, kn in zip(k_per_force, k_ns)],
         "extrapolation_rel_error": fem["k_extrapolation_error"] / k_fem,
         "resolution_check": [

@@ -49,6 +49,20 @@ def assert_summary_contract(s):
         assert [c["resolution"] for c in check] == [64]
         assert check[0]["k_rel_diff"] == pytest.approx(
             check[0]["k_darcy"] / s["media"][name]["fem"]["k_darcy"] - 1)
+    # the user's samples, with the keys ../shared/SUMMARY.md lists
+    for name, m in s.get("samples", {}).items():
+        assert m["kind"] in ("image", "shapes") and m["flow_direction"] in ("x", "y")
+        assert m["percolates"] and 0.0 < m["porosity"] < 1.0
+        assert set(m["throat_spacings"]) >= {str(m["sph"]["resolution"])}
+        for key in ("resolution", "k_darcy", "r2", "k_per_force", "standard_error", "steps",
+                    "wall_s"):
+            assert key in m["sph"], (name, key)
+        for key in ("dofs", "k_darcy", "k_extrapolated", "extrapolation_error", "wall_s"):
+            assert key in m["fem"], (name, key)
+        assert len(m["sph"]["k_per_force"]) == len(m["body_forces"]) == len(m["reynolds"])
+        assert m["k_rel_diff"] == pytest.approx(m["sph"]["k_darcy"] / m["fem"]["k_darcy"] - 1)
+        # inertia lowers the FEM's k (at these Reynolds numbers by less than 1%)
+        assert all(0.99 < k / m["fem"]["k_darcy"] <= 1.0 for k in m["fem"]["k_navier_stokes"])
     # the stable region and where every default scene sits in it
     region = s["stability_region"]
     assert set(region["region"]) == {"courant", "fourier", "force_number", "compressibility"}

@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from porescale import media
+from porescale import media, pore_space
 from porescale.geometry import ImageCell
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -23,7 +23,7 @@ def _vtk(path, dims, values, dataset="STRUCTURED_POINTS"):
 
 
 def test_vtk_image_reads_x_fastest(tmp_path):
-    img, _ = media.read_vtk_image(_vtk(tmp_path / "a.vtk", (3, 2, 1), [0, 1, 2, 3, 4, 5]))
+    img, _ = pore_space.read_vtk_image(_vtk(tmp_path / "a.vtk", (3, 2, 1), [0, 1, 2, 3, 4, 5]))
     assert img.tolist() == [[0, 1, 2], [3, 4, 5]]
 
 
@@ -37,17 +37,17 @@ def test_vtk_image_reads_x_fastest(tmp_path):
 ])
 def test_bad_image_files_are_refused_with_the_reason(tmp_path, make, message):
     with pytest.raises(media.MediumError, match=message):
-        media.read_vtk_image(make(tmp_path))
+        pore_space.read_vtk_image(make(tmp_path))
 
 
 def test_percolation_and_throat_of_a_channel():
     solid = np.ones((20, 20), bool)
     solid[8:13, :] = False                    # a straight channel 5 pixels wide along x
-    assert media.percolates_x(~solid)
-    assert media.throat_width(~solid) == pytest.approx(5.0)
+    assert pore_space.percolates_x(~solid)
+    assert pore_space.throat_width(~solid) == pytest.approx(5.0)
     blocked = solid.copy()
     blocked[:, 10] = True                     # a wall across it
-    assert not media.percolates_x(~blocked)
+    assert not pore_space.percolates_x(~blocked)
     with pytest.raises(media.MediumError, match="does not percolate in x"):
         media.check_medium(blocked, "blocked", 20, 3)
     with pytest.raises(media.MediumError, match="narrowest throat is 5.00 lattice spacings"):
@@ -55,13 +55,13 @@ def test_percolation_and_throat_of_a_channel():
     with pytest.raises(media.MediumError, match="at least cells.sph.min_throat_spacings = 6"):
         media.check_medium(solid, "narrow", 20, 6, key="cells.sph.min_throat_spacings")
     # a pore space that only percolates in y does not count
-    assert not media.percolates_x(~solid.T)
+    assert not pore_space.percolates_x(~solid.T)
 
 
 def test_mean_chord_of_stripes():
     solid = np.zeros((10, 12), bool)
     solid[:, 2:5] = True                      # 3-pixel stripes along y: chords 3 in x
-    assert media.mean_chord(solid) == pytest.approx((10 * 3 + 3 * 10) / (10 + 3))
+    assert pore_space.mean_chord(solid) == pytest.approx((10 * 3 + 3 * 10) / (10 + 3))
 
 
 @pytest.mark.skipif(not BEREA.is_file(), reason="shared Berea data not present")
@@ -71,14 +71,14 @@ def test_berea_model_hits_the_porosity_and_percolates(resolution):
     assert isinstance(cell, ImageCell) and cell.nx == resolution
     assert abs(cell.porosity - 0.577) <= 1.5 / resolution**2 + st["diagonals_closed"] / \
         resolution**2
-    assert media.percolates_x(~cell.solid) and st["throat_spacings"] >= 3
+    assert pore_space.percolates_x(~cell.solid) and st["throat_spacings"] >= 3
     assert st["section_porosity"] == pytest.approx(0.2013, abs=1e-4)
     assert st["window_pixels"] == 187
 
 
 @pytest.mark.skipif(not BEREA.is_file(), reason="shared Berea data not present")
 def test_berea_window_outside_the_section_is_refused():
-    with pytest.raises(media.MediumError, match="does not fit"):
+    with pytest.raises(media.MediumError, match="do not fit"):
         media.berea_model(BEREA, 5.345e-6, (300, 0), 1e-3, 6e-5, 0.577, 64, 3)
 
 

@@ -258,7 +258,7 @@ RST_LINKS = """
 .. _{{ res }}: javascript:app.showResultInfo('{{ res }}')
 {% endfor %}
 """
-WILDCARD_VALUES = {"flow": "poiseuille"}
+WILDCARD_VALUES = {"flow": "poiseuille", "sample": "discs"}
 
 
 @pytest.mark.parametrize("which", ["config.yaml", "test.yaml"])

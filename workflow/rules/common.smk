@@ -85,3 +85,37 @@ def array_records(resolutions):
         fraction=[f"{c:g}" for c in ARRAY_SPH["solid_fractions"]],
         resolution=resolutions,
     )
+
+
+# the user's samples (config samples:, workflow/rules/samples.smk), each entry with the
+# sample_defaults it does not set itself
+from porescale import samples as sample_setup
+
+SAMPLES = {
+    e["name"]: sample_setup.entry_settings(e, config["sample_defaults"])
+    for e in config["samples"]
+}
+SAMPLE_CODE = source_fingerprint(
+    Path(workflow.basedir) / "porescale",
+    only=("samples.py", "pore_space.py", "media.py", "geometry.py"),
+)
+
+
+def sample_sph_records(name):
+    """The SPH records of a sample: the Darcy sweep at its first resolution, the other
+    resolutions at its first body force."""
+    entry = SAMPLES[name]
+    first, *others = entry["sph_resolutions"]
+    forces = [f"{b:g}" for b in entry["body_forces"]]
+    runs = [(first, b) for b in forces] + [(n, forces[0]) for n in others]
+    return [f"results/samples/{name}/sph_n{n}_b{b}.json" for n, b in runs]
+
+
+def sample_outputs(name):
+    """Everything a sample's target builds."""
+    return [
+        f"results/samples/{name}.json",
+        f"results/samples/{name}/report.html",
+        f"results/figures/sample_{name}.png",
+        f"results/figures/sample_{name}_geometry.png",
+    ]

@@ -35,8 +35,12 @@ FIGURES = [
     *rules.stability_figure.output,
     *rules.stability_cell_figure.output,
     *rules.stability_long_run.output,
-    *[f"results/figures/sample_{name}{kind}.{ext}" for name in SAMPLES
-      for kind in ("", "_geometry") for ext in ("png", "svg")],
+    *[
+        f"results/figures/sample_{name}{kind}.{ext}"
+        for name in SAMPLES
+        for kind in ("", "_geometry")
+        for ext in ("png", "svg")
+    ],
 ]
 STUDY_JOBS = [
     {

@@ -3,40 +3,9 @@
 # comparison, its figures and a report page per sample. Target `samples` builds all of
 # them, `sample_NAME` one.
 
-from porescale import samples as sample_setup
-
-SAMPLES = {
-    e["name"]: sample_setup.entry_settings(e, config["sample_defaults"])
-    for e in config["samples"]
-}
-SAMPLE_CODE = source_fingerprint(
-    Path(workflow.basedir) / "porescale",
-    only=("samples.py", "media.py", "geometry.py"),
-)
-
 
 wildcard_constraints:
     sample="|".join(SAMPLES) if SAMPLES else r"[a-z][a-z0-9_]*",
-
-
-def sample_sph_records(name):
-    """The SPH records of a sample: the Darcy sweep at its first resolution, the other
-    resolutions at its first body force."""
-    entry = SAMPLES[name]
-    first, *others = entry["sph_resolutions"]
-    forces = [f"{b:g}" for b in entry["body_forces"]]
-    runs = [(first, b) for b in forces] + [(n, forces[0]) for n in others]
-    return [f"results/samples/{name}/sph_n{n}_b{b}.json" for n, b in runs]
-
-
-def sample_outputs(name):
-    """Everything a sample's target builds."""
-    return [
-        f"results/samples/{name}.json",
-        f"results/samples/{name}/report.html",
-        f"results/figures/sample_{name}.png",
-        f"results/figures/sample_{name}_geometry.png",
-    ]
 
 
 rule sample_geometry:
@@ -195,7 +164,9 @@ rule sample_report:
     conda:
         "../envs/study.yaml"
     params:
-        code=source_fingerprint(Path(workflow.basedir) / "porescale", only=("report.py",)),
+        code=source_fingerprint(
+            Path(workflow.basedir) / "porescale", only=("report.py",)
+        ),
     script:
         "../scripts/sample_report.py"
 

@@ -8,8 +8,7 @@ smk = snakemake  # noqa: F821
 log = jobs.setup_logging(smk.log[0])
 p = smk.params
 record = io.read_json(smk.input.geometry)
-needed = set(record.get("fem_rasters", [])) | {p.entry["sph_resolutions"][0]}
-cells = {n: samples.load_cell(smk.input.cells, n) for n in needed}
+cells = samples.fem_cells(smk.input.cells, record, p.entry)
 with exit_on_medium_error(log):
     fem = samples.fem_reference(cells, record, p.entry, p.fem, p.fluid, p.order,
                                 p.navier_stokes, log=log)
