@@ -86,11 +86,17 @@ def profiles(sol, cell, n_points):
     return out
 
 
+# below this observed order the increments barely shrink: the ladder is not extrapolated
+MIN_ORDER = 0.5
+
+
 def richardson(values, refinement):
     """Observed order and extrapolated value from the three finest of a ladder.
 
     values: quantity on successively refined meshes (size ratio ``refinement``). Returns
-    (order, extrapolated, error estimate of the finest). If the last two differences do not
+    (order, extrapolated, error estimate of the finest). Below an observed order of
+    MIN_ORDER the finest value is returned, with the error the remaining increments would
+    add at that order, |d2| / (r^MIN_ORDER - 1). If the last two differences do not
     shrink monotonically, the order is undefined (nan) and the finest value is returned with
     the last difference as its error estimate.
     """
@@ -103,6 +109,8 @@ def richardson(values, refinement):
     if d1 == 0.0 or d1 * d2 < 0.0 or abs(d2) >= abs(d1):
         return math.nan, f3, abs(d2)
     order = math.log(abs(d1 / d2)) / math.log(refinement)
+    if order < MIN_ORDER:
+        return order, f3, abs(d2) / (refinement**MIN_ORDER - 1.0)
     extrapolated = f3 + d2 / (refinement**order - 1.0)
     return order, extrapolated, abs(extrapolated - f3)
 

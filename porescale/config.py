@@ -209,16 +209,17 @@ def coerce(config, schema=None):
     return config
 
 
-def validate(config):
+def validate(config, semantic=True):
     """Convert text values to their keys' types (:func:`coerce`, in place), then raise
-    :class:`ConfigError` naming every invalid key, value and allowed range."""
+    :class:`ConfigError` naming every invalid key, value and allowed range (``semantic``:
+    also the checks a schema cannot express, which read every sample's image)."""
     schema = load_schema()
     coerce(config, schema)
     validator = jsonschema.Draft202012Validator(schema)
     errors = sorted(_leaf_errors(validator.iter_errors(config)),
                     key=lambda e: [str(p) for p in e.absolute_path])
     problems = [_describe(e) for e in errors]
-    if not problems:
+    if not problems and semantic:
         problems = _semantic_problems(config)
     if problems:
         raise ConfigError("invalid configuration:\n  - " + "\n  - ".join(problems))

@@ -572,6 +572,7 @@ properties:
       type: object
       additionalProperties: false
       required: [name]
+      dependentRequired: {image: [pixel_size], shapes: [cell]}
       properties:
           name: {type: string, pattern: "^[a-z][a-z0-9_]*$", unit: "-",
                  description: "the sample's name: lower-case letters, digits and _, starting with a letter; used once"}
@@ -690,7 +691,8 @@ properties:
         type: object
         additionalProperties: false
         required: [base_mb, sph_mb_per_point_image, sph_mb_per_point_shapes,
-                   fem_mb_per_surface_cell, limit_fraction]
+                   fem_mb_per_surface_cell, limit_fraction, fem_dofs_per_surface_cell,
+                   max_fem_dofs]
         properties:
           base_mb: {$ref: "#/$defs/nonnegative", default: 250.0, unit: "MB",
                     description: "memory of a job before its arrays"}
@@ -702,6 +704,10 @@ properties:
                                     description: "per unit of cell area over the square of the finest surface element size"}
           limit_fraction: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.8,
                            unit: "1", description: "largest share of this machine's memory a sample job may need"}
+          fem_dofs_per_surface_cell: {$ref: "#/$defs/positive", default: 4.2, unit: "DOFs",
+                                      description: "FEM degrees of freedom per unit of cell area over the square of the finest surface element size"}
+          max_fem_dofs: {$ref: "#/$defs/positive", default: 1.2e+6, unit: "DOFs",
+                         description: "largest FEM system of a sample: the largest the direct solver was measured to factor"}
   targets:
     description: "what the study counts as met: the report's first screen marks each claim of the paper and each SPH-FEM difference against these"
     type: object

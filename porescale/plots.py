@@ -236,7 +236,8 @@ def sample_figure(record, particles_path, name):
                label=f"FEM Navier-Stokes at b = {b[0]:g} N/kg")
     if "k_pixels" in f:
         ax.axhline(f["k_pixels"], color="C3", ls="-.", lw=1,
-                   label="FEM on the pixel staircase (Stokes)")
+                   label=("FEM on the image's pixel staircase" if "k_pixels_ladder" in f
+                          else f"FEM on the {s['resolution']}-across raster's staircase"))
     ax.set_xscale("log", base=2)
     ax.set_xticks(n, [str(v) for v in n])
     ax.set_xlabel("SPH particles across the flow direction")

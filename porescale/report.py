@@ -235,7 +235,10 @@ def geometries(summary, config):
         rows.append({"geometry": name, "kind": f"sample ({s.get('kind', '')})",
                      "porosity": s["porosity"], "resolution": s["sph"]["resolution"],
                      "k_sph": s["sph"]["k_darcy"], "k_fem": s["fem"]["k_darcy"],
-                     "k_rel_diff": s["k_rel_diff"], "others": [],
+                     "k_rel_diff": s["k_rel_diff"],
+                     "others": [(r["resolution"], r["k_rel_diff"])
+                                for r in s.get("resolution_check", [])
+                                if r["resolution"] != s["sph"]["resolution"]],
                      "target": t["media_difference"]})
     for r in rows:
         r["met"] = abs(r["k_rel_diff"]) <= r["target"]
@@ -638,6 +641,13 @@ def media_section(summary, config, figures):
             "media_particles": "SPH particle fields of the media"}))
 
 
+def fem_order_words(fem):
+    """A FEM ladder's observed order, or that it has none to extrapolate with."""
+    if not fem.get("asymptotic"):
+        return "not asymptotic: finest level"
+    return f"{fem['observed_order']:.2f}"
+
+
 def sample_rows(name, m):
     """One row of the samples table: SPH and FEM k, their differences and the FEM's own
     extrapolation error."""
@@ -645,7 +655,8 @@ def sample_rows(name, m):
     return [name, m["kind"], m["flow_direction"], f"{m['porosity']:.4f}",
             f"{m['throat_spacings'][str(s['resolution'])]:.1f}", s["resolution"],
             num(s["k_darcy"], 5), f"{s['r2']:.5f}", num(f["k_darcy"], 5),
-            pct(m["extrapolation_rel_error"], 2), pct(m["k_rel_diff"], 2, "+"),
+            pct(m["extrapolation_rel_error"], 2), fem_order_words(f),
+            pct(m["k_rel_diff"], 2, "+"),
             num(f["k_pixels"], 5) if "k_pixels" in f else "-",
             pct(m["k_rel_diff_pixels"], 2, "+") if "k_rel_diff_pixels" in m else "-",
             ", ".join(pct(d, 2, "+") for d in m["k_rel_diff_navier_stokes"]),
@@ -674,15 +685,15 @@ def samples_section(summary, figures):
         "beside it, since SPH carries inertia. The permeability's uncertainty is the "
         "SPH-FEM difference and the FEM extrapolation error side by side.</p>"
         + table(["sample", "kind", "flow", "porosity", "throat [dx]", "SPH across",
-                 "k SPH [m^2]", "R^2", "k FEM [m^2]", "FEM extrapolation error",
-                 "SPH - FEM (Stokes)", "k FEM, pixel staircase [m^2]", "SPH - FEM staircase",
+                 "k SPH [m^2]", "R^2", "k FEM [m^2]", "FEM extrapolation error", "FEM order",
+                 "SPH - FEM (Stokes)", "k FEM, staircase [m^2]", "SPH - FEM staircase",
                  "SPH - FEM with inertia, per b", "Re per b", "SPH wall [s]", "FEM wall [s]"],
                 rows,
                 "k_darcy = nu x the slope of the superficial velocity against b; k FEM: "
-                "extrapolated, of the exact shapes, of a smooth field's iso-line, or of a "
-                "segmented image's smooth interpretation, with the FEM on its pixel "
-                "staircase beside it (SPH smooths over the pixel corners; the two FEM values "
-                "bound what the image says); "
+                "extrapolated, of the exact shapes or of an image's smooth field (a segmented "
+                "image: its smooth reading); k FEM, staircase: a segmented image's own "
+                "pixels, or else the first SPH lattice's pixels (SPH smooths over pixel "
+                "corners, so the two FEM values bracket what the image says); "
                 "differences (k_SPH - k_FEM) / k_FEM; Re = u_intrinsic w / nu of the Stokes "
                 "FEM, w the narrowest throat.")
         + table(["sample", "SPH across", "b [N/kg]", "k SPH [m^2]", "standard error",

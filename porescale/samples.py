@@ -26,11 +26,9 @@ resolution (else the resolution that would resolve it is named), and the largest
 memory, estimated from the study's own measurements, fits this machine.
 """
 
-import argparse
 import math
 import os
 import re
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -133,9 +131,9 @@ def cut_window(values, entry):
     window = entry.get("window")
     if not window:
         return values
-    (c0, r0), (nc, nr) = window["origin"], window.get("size", [values.shape[1],
-                                                               values.shape[0]])
     rows, cols = values.shape
+    c0, r0 = window["origin"]
+    nc, nr = window.get("size", [cols - c0, rows - r0])
     if not (0 <= c0 and 0 <= r0 and c0 + nc <= cols and r0 + nr <= rows):
         raise SampleError(f"{_key(entry)}.window: origin ({c0}, {r0}) and size "
                           f"({nc}, {nr}) do not fit the {cols} x {rows} image; allowed: "
@@ -151,6 +149,9 @@ def solid_field(values, entry):
     dark = entry.get("solid", "bright") == "dark"
     distinct = np.unique(values)
     if labels:
+        if labels["solid"] == labels["pore"]:
+            raise SampleError(f"{_key(entry)}.labels: solid = pore = {labels['solid']!r} is not "
+                              f"allowed; allowed: two different values")
         missing = [k for k in ("solid", "pore") if labels[k] not in distinct]
         if missing:
             raise SampleError(
@@ -225,9 +226,9 @@ def raster_shape(field_shape, resolution, entry):
     exact = rows * resolution / cols
     if abs(exact - round(exact)) > 1e-9:
         step = cols // math.gcd(rows, cols)
-        raise SampleError(f"{_key(entry)}: resolution {resolution} gives {exact:g} lattice "
-                          f"rows for a cell of {cols} x {rows} image pixels; allowed: "
-                          f"multiples of {step}")
+        raise SampleError(f"{_key(entry)}.sph_resolutions: resolution {resolution} gives "
+                          f"{exact:g} lattice rows for a cell of {cols} x {rows} image pixels; "
+                          f"allowed: multiples of {step}")
     return int(round(exact)), resolution
 
 
@@ -298,7 +299,13 @@ def image_raster(field, pixel_size, level, entry, resolution, porosity=None):
     if level is None:
         level = float(np.quantile(fine, porosity))
     cell_x = field.shape[1] * pixel_size
-    return ImageCell(fine > level, cell_x / resolution, name=entry["name"]), float(level)
+    try:
+        cell = ImageCell(fine > level, cell_x / resolution, name=entry["name"])
+    except ValueError as err:      # every pixel solid, or none
+        key = "threshold" if entry.get("threshold") is not None else "porosity"
+        raise SampleError(f"{_key(entry)}.{key}: at resolution {resolution} {err}; allowed: "
+                          f"a {key} that leaves both solid and pore") from err
+    return cell, float(level)
 
 
 def shapes_cell(entry):
@@ -376,7 +383,8 @@ def fem_surface_size(cell, fem_cfg, entry, rasters=None):
     return surface / fem_cfg["refinement"] ** entry["fem_rasters"]
 
 
-def check_geometry(cells, entry, fem_cfg, rasters=None, memory_limit_mb=None):
+def check_geometry(cells, entry, fem_cfg, rasters=None, staircase_pixel=None,
+                   memory_limit_mb=None):
     """The checks before any solve, on the SPH lattice of each resolution (``cells``:
     {resolution: cell}, the first the Darcy sweep's). Returns the geometry record's checks:
     porosity, percolates, throat_spacings per resolution, memory estimate."""
@@ -393,6 +401,11 @@ def check_geometry(cells, entry, fem_cfg, rasters=None, memory_limit_mb=None):
     throats = {}
     for n in resolutions:
         throats[n] = throat_width(~lattice_solid(cells[n], n))
+        if throats[n] <= 0.0:
+            raise SampleError(f"{_key(entry)}.sph_resolutions: at resolution {n} the pore space "
+                              f"does not percolate in the flow direction "
+                              f"{entry['flow_direction']} (it does at {first}); allowed: "
+                              f"resolutions at which it percolates")
     minimum = entry["min_throat_spacings"]
     for n in resolutions:
         if throats[n] < minimum:
@@ -405,15 +418,29 @@ def check_geometry(cells, entry, fem_cfg, rasters=None, memory_limit_mb=None):
     finest = max(resolutions)
     rows, cols = lattice_solid(cells[finest], finest).shape
     surface = fem_surface_size(cells[first], fem_cfg, entry, rasters)
-    memory = memory_estimate(kind, rows * cols, cells[first].lx * cells[first].ly / surface**2,
-                             entry["memory"])
+    if staircase_pixel:
+        # the staircase's mesh ladder on the image's own pixels, if finer
+        surface = min(surface, min(fem_cfg["surface_size"], 0.5 * staircase_pixel)
+                      / fem_cfg["refinement"] ** entry["fem_rasters"])
+    surface_cells = cells[first].lx * cells[first].ly / surface**2
+    memory = memory_estimate(kind, rows * cols, surface_cells, entry["memory"])
     limit = memory_limit_mb or entry["memory"]["limit_fraction"] * machine_memory_mb()
+    dofs = entry["memory"]["fem_dofs_per_surface_cell"] * surface_cells
+    if dofs > entry["memory"]["max_fem_dofs"]:
+        raise SampleError(f"{_key(entry)}: the FEM's finest level needs about {dofs:.3g} "
+                          f"DOFs (surface elements of {surface:.3g} m), more than "
+                          f"{_key(entry)}.memory.max_fem_dofs = "
+                          f"{entry['memory']['max_fem_dofs']:.3g}, the largest system the "
+                          f"direct solver was measured to factor; lower the first of "
+                          f"{_key(entry)}.sph_resolutions"
+                          + (f" or {_key(entry)}.fem_rasters" if entry["fem_rasters"] > 2
+                             else "") + ", or cut a smaller window")
     for job, mb in memory.items():
         if mb > limit:
             what = ("the finest SPH resolution" if job == "sph_mb"
                     else f"the FEM's finest level (surface elements of {surface:.3g} m)")
             raise SampleError(f"{_key(entry)}: {what} needs about {mb:.0f} MB, more than the "
-                              f"{limit:.0f} MB this machine allows (sample_defaults.memory."
+                              f"{limit:.0f} MB this machine allows ({_key(entry)}.memory."
                               f"limit_fraction = {entry['memory']['limit_fraction']} of "
                               f"{machine_memory_mb():.0f} MB); lower {_key(entry)}."
                               f"{'sph_resolutions' if job == 'sph_mb' else 'fem_rasters'} or "
@@ -424,7 +451,8 @@ def check_geometry(cells, entry, fem_cfg, rasters=None, memory_limit_mb=None):
             "percolates": True, "throat_spacings": {str(n): throats[n] for n in resolutions},
             "throat_width": throats[first] * cell.lx / first,
             "mean_pore_chord": mean_chord(pore_first) * cell.lx / first,
-            "memory_estimate_mb": memory, "memory_limit_mb": float(limit)}
+            "memory_estimate_mb": memory, "memory_limit_mb": float(limit),
+            "fem_dofs_estimate": float(dofs)}
 
 
 def build(entry, fem_cfg, root="."):
@@ -457,7 +485,9 @@ def build(entry, fem_cfg, root="."):
         record = {"kind": "shapes", "cell_size": [cell.lx, cell.ly],
                   "shapes": len(cell.solids), "narrowest_gap": narrowest_gap(cell)}
     sph = {n: cells[n] for n in entry["sph_resolutions"]}
-    record.update(check_geometry(sph, entry, fem_cfg, rasters=record.get("fem_rasters")))
+    staircase = cells.get(("pixels", record.get("image_pixels_across")))
+    record.update(check_geometry(sph, entry, fem_cfg, rasters=record.get("fem_rasters"),
+                                 staircase_pixel=staircase.pixel_size if staircase else None))
     record.update(name=name, flow_direction=entry["flow_direction"],
                   sph_resolutions=list(entry["sph_resolutions"]),
                   body_forces=list(entry["body_forces"]))
@@ -532,11 +562,22 @@ def entry_problems(config, root="."):
         if ("image" in entry) == ("shapes" in entry):
             problems.append(f"{_key(entry)}: give exactly one of image or shapes")
             continue
+        forces = entry["body_forces"]
+        labels = [f"{b:g}" for b in forces]
+        if len(set(labels)) < len(forces) or any(float(t) != b for t, b in zip(labels, forces)):
+            problems.append(f"{_key(entry)}.body_forces = {forces} is not allowed; allowed: "
+                            f"distinct values of at most 6 significant digits (they name the "
+                            f"runs' files)")
+        if len(set(entry["sph_resolutions"])) < len(entry["sph_resolutions"]):
+            problems.append(f"{_key(entry)}.sph_resolutions = {entry['sph_resolutions']} is "
+                            f"not allowed; allowed: distinct values")
         if "image" in entry:
             try:
-                field, _, _, _ = prepare_image(entry, root)
+                field, pixel, level, record = prepare_image(entry, root)
                 for n in entry["sph_resolutions"]:
                     raster_shape(field.shape, n, entry)
+                image_raster(field, pixel, level, entry, entry["sph_resolutions"][0],
+                             record["threshold_porosity"])
             except SampleError as err:
                 problems.append(str(err))
         else:
@@ -563,7 +604,7 @@ def reynolds_check(entry, k_stokes, porosity, throat, viscosity, log=None):
     if too_high:
         raise SampleError(f"{_key(entry)}.body_forces: {', '.join(f'{b:g}' for b in too_high)} "
                           f"N/kg give a pore Reynolds number up to {max(numbers):.3g}; allowed: "
-                          f"at most sample_defaults.reynolds_limit = {limit}, i.e. body forces "
+                          f"at most {_key(entry)}.reynolds_limit = {limit}, i.e. body forces "
                           f"up to {limit / per_force:.3g} N/kg")
     if log:
         for b, re_ in zip(entry["body_forces"], numbers):
@@ -579,6 +620,7 @@ def fem_reference(cells, record, entry, fem_cfg, fluid, order, navier_stokes, lo
     as fine; shapes: mesh levels media.fem.refinement apart), the Reynolds check of its body
     forces, and k with inertia over k of Stokes at each body force on the SPH raster's (or
     the coarsest) mesh. Lengths in m, k in m^2, times in s."""
+    from femref.cells import MIN_ORDER
     from femref.media import navier_stokes_ratios, raster_ladder, shape_ladder
 
     def fem_geometry(cell):   # what the mesher consumes: an image as its pixel rectangles
@@ -606,6 +648,9 @@ def fem_reference(cells, record, entry, fem_cfg, fluid, order, navier_stokes, lo
                            levels=entry["fem_rasters"] + 1, log=log)
         fem["ladder_kind"] = "mesh levels (DOFs)"
         ns_geometry, spacing = cells[first], None
+    order = fem["observed_order"]
+    # extrapolated where the increments shrink at an order of at least MIN_ORDER
+    fem["asymptotic"] = bool(order is not None and math.isfinite(order) and order >= MIN_ORDER)
     nu = fluid["kinematic_viscosity"]
     fem["reynolds"] = reynolds_check(entry, fem["k_darcy"], record["porosity"],
                                      record["throat_width"], nu, log=log)
@@ -636,8 +681,8 @@ def comparison(geometry, fem, runs, viscosity):
     k_per_force = [float(viscosity * u / f) for u, f in zip(u_s, b)]
     k_fem = fem["k_darcy"]
     ns = fem["navier_stokes"]
-    ns_ratio = {float(e["body_force"]): e["k_ratio"] for e in ns}
-    k_ns = [k_fem * ns_ratio[float(f)] for f in b]
+    # each SPH run at the FEM's nearest force (run names round a force to 6 digits)
+    k_ns = [k_fem * min(ns, key=lambda e: abs(e["body_force"] - f))["k_ratio"] for f in b]
     first_force = float(b[0])
     ladder = sorted((r for r in runs if r["body_force"] == first_force),
                     key=lambda r: r["resolution"])
@@ -657,6 +702,7 @@ def comparison(geometry, fem, runs, viscosity):
         "fem": {"dofs": fem["dofs"], "k_darcy": k_fem, "k_extrapolated": k_fem,
                 "extrapolation_error": fem["k_extrapolation_error"],
                 "observed_order": fem.get("raster_order", fem.get("observed_order")),
+                "asymptotic": fem["asymptotic"],
                 "k_ladder": fem["k_ladder"], "ladder": fem["ladder"],
                 **{k: fem[k] for k in ("k_pixels", "k_pixels_ladder",
                                        "k_pixels_extrapolation_error") if k in fem},
@@ -690,59 +736,3 @@ def add_entry(path, entry):
     path.write_text("# Samples added by `bash workflow/run.sh sample` (README: Your own "
                     "sample).\n" + yaml.safe_dump(data, sort_keys=False))
     return path
-
-
-def main(argv=None):
-    """``python -m porescale.samples IMAGE --pixel-size M [...]``: write the entry, print its
-    name (what ``bash workflow/run.sh sample`` runs)."""
-    parser = argparse.ArgumentParser(description=main.__doc__)
-    parser.add_argument("image", help="image file (PNG, TIFF, VTK, .npy; raw needs a config "
-                                      "entry)")
-    parser.add_argument("--pixel-size", type=float, required=True, help="pixel size [m]")
-    group = parser.add_mutually_exclusive_group()
-    group.add_argument("--porosity", type=float, help="threshold at this pore fraction")
-    group.add_argument("--threshold", type=float, help="gray value separating solid and pore")
-    parser.add_argument("--solid", choices=("bright", "dark"), default="bright",
-                        help="which phase is solid (default bright)")
-    parser.add_argument("--name", help="sample name (default: from the file name)")
-    parser.add_argument("--resolution", type=int, help="SPH particles across the flow "
-                                                       "direction (default: the image's)")
-    parser.add_argument("--flow-direction", choices=("x", "y"), default="x")
-    parser.add_argument("--periodicity", choices=PERIODICITY, default="mirror")
-    parser.add_argument("--config", default="config/samples.yaml",
-                        help="YAML file the entry is added to (default config/samples.yaml)")
-    args = parser.parse_args(argv)
-    name = args.name or re.sub(r"[^a-z0-9_]", "_", Path(args.image).stem.lower())
-    if not name or not name[0].isalpha():
-        name = "sample_" + name
-    entry = {"name": name, "image": args.image, "pixel_size": args.pixel_size,
-             "solid": args.solid, "flow_direction": args.flow_direction,
-             "periodicity": args.periodicity}
-    if args.porosity is not None:
-        entry["porosity"] = args.porosity
-    if args.threshold is not None:
-        entry["threshold"] = args.threshold
-    if args.resolution:
-        entry["sph_resolutions"] = [args.resolution]
-    try:
-        with open(Path(__file__).resolve().parent.parent / "config" / "config.yaml") as f:
-            base = yaml.safe_load(f)
-        trial = entry_settings(entry, base["sample_defaults"])
-        if "sph_resolutions" not in entry:
-            field, _, _, _ = prepare_image(trial)
-            entry["sph_resolutions"] = [int(field.shape[1])]
-            trial["sph_resolutions"] = entry["sph_resolutions"]
-        problems = entry_problems({"samples": [entry], "sample_defaults":
-                                   base["sample_defaults"]})
-        if problems:
-            raise SampleError("; ".join(problems))
-        add_entry(args.config, entry)
-    except SampleError as err:
-        print(f"error: {err}", file=sys.stderr)
-        return 2
-    print(name)
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

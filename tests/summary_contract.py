@@ -59,6 +59,7 @@ def assert_summary_contract(s):
             assert key in m["sph"], (name, key)
         for key in ("dofs", "k_darcy", "k_extrapolated", "extrapolation_error", "wall_s"):
             assert key in m["fem"], (name, key)
+        assert isinstance(m["fem"]["asymptotic"], bool)
         assert len(m["sph"]["k_per_force"]) == len(m["body_forces"]) == len(m["reynolds"])
         assert m["k_rel_diff"] == pytest.approx(m["sph"]["k_darcy"] / m["fem"]["k_darcy"] - 1)
         # inertia lowers the FEM's k (at these Reynolds numbers by less than 1%)

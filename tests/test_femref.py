@@ -195,6 +195,11 @@ def test_richardson_recovers_order():
     assert order == pytest.approx(2.0) and ext == pytest.approx(2.0) and err > 0
     order, ext, err = richardson([1.0, 1.1, 1.05], 2.0)    # non-monotone: order undefined
     assert np.isnan(order) and ext == 1.05 and err == pytest.approx(0.05)
+    # increments that barely shrink (order 0.02, a sample's raster ladder, D53): no
+    # extrapolation to a value far outside the ladder, the finest with a bounded error
+    order, ext, err = richardson([1.0577, 1.10522, 1.15213], 2.0)
+    assert order < 0.5 and ext == 1.15213
+    assert err == pytest.approx(0.04691 / (2**0.5 - 1), rel=1e-3)
 
 
 def test_overlapping_solids_rejected():

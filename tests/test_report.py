@@ -79,7 +79,8 @@ def check_first_section(page, summary_data):
     assert "m&sup2;" in claims[0] and "(SPH - FEM) / FEM" in claims[0]
     names = [_text(r[0]) for r in geometries[2]]
     cells = summary.regular_cells(summary_data)
-    assert names == list(cells) + [readme.LABELS["media"][m] for m in summary_data["media"]]
+    assert names == (list(cells) + [readme.LABELS["media"][m] for m in summary_data["media"]]
+                     + list(summary_data.get("samples", {})))
     for row, (name, cell) in zip(geometries[2], cells.items()):
         assert _text(row[6]) == f"{100 * cell['k_rel_diff']:+.2f}%"
         assert _text(row[9]) in (report.MET, report.MISSED)
@@ -111,9 +112,28 @@ def test_report_opens_with_the_answer(stored, config):
     page = report.page(stored, _test_config(config), [])
     check_first_section(page, stored)
     # the sections below keep their tables (the e2e test checks their numbers)
-    for section in ("validation", "fem", "cells", "media", "stability", "region", "jobs",
-                    "software", "configuration"):
+    for section in ("validation", "fem", "cells", "media", "samples", "stability", "region",
+                    "jobs", "software", "configuration"):
         assert f'<section id="{section}">' in page, section
+
+
+def test_a_sample_has_its_row_and_its_own_page(stored):
+    """The samples section and a sample's page (target sample_NAME) show its SPH and FEM k,
+    their differences against both FEM readings, and its resolution check."""
+    name, record = next(iter(stored["samples"].items()))
+    section = report.samples_section(stored, {})
+    main, check = _tables(section)
+    row = main[2][0]
+    assert _text(row[0]) == name and _text(row[6]) == report.num(record["sph"]["k_darcy"], 5)
+    assert _text(row[8]) == report.num(record["fem"]["k_darcy"], 5)
+    assert _text(row[10]) == (f"{record['fem']['observed_order']:.2f}"
+                              if record["fem"]["asymptotic"] else "not asymptotic: finest level")
+    assert _text(row[11]) == report.pct(record["k_rel_diff"], 2, "+")
+    assert _text(row[13]) == report.pct(record["k_rel_diff_pixels"], 2, "+")
+    assert [int(r[1]) for r in check[2]] == [c["resolution"] for c in record["resolution_check"]]
+    page = report.sample_page(name, record, [])
+    assert page.startswith("<!DOCTYPE html>") and f"Sample {name}" in page
+    assert _tables(page)[0][2][0] == row
 
 
 def test_claims_are_marked_against_the_config_targets(stored, config):

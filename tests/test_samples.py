@@ -10,9 +10,10 @@ import pytest
 import yaml
 from PIL import Image
 
+from femref.cells import richardson
 from femref.media import raster_ladder, solve_medium
 from porescale import config as study_config
-from porescale import media, samples
+from porescale import add_sample, media, samples
 from porescale.geometry import Circle, PeriodicCell
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -116,6 +117,11 @@ def test_every_image_format_reads_the_same_array(cfg, tmp_path):
                   raw={"shape": [24, 24], "dtype": "uint8"})
         _, _, _, record = samples.prepare_image(e)
         assert np.array_equal(record["staircase"][:24, :24], solid), name
+    # a window without a size runs to the image's end
+    e = entry(d, image=str(tmp_path / "a.npy"), pixel_size=CELL / 24,
+              window={"origin": [4, 6]}, periodicity="wrap")
+    _, _, _, record = samples.prepare_image(e)
+    assert np.array_equal(record["staircase"], solid[6:, 4:])
 
 
 def test_a_sample_that_is_not_periodic_is_mirrored_or_refused_with_its_mismatch(cfg, tmp_path):
@@ -129,13 +135,19 @@ def test_a_sample_that_is_not_periodic_is_mirrored_or_refused_with_its_mismatch(
         samples.prepare_image(entry(d, image=str(png), pixel_size=CELL / 64,
                                     periodicity="periodic"))
     e = entry(d, image=str(png), pixel_size=CELL / 64, periodicity="mirror",
-              sph_resolutions=[80])
+              sph_resolutions=[40])
     cells, record = samples.build(e, COARSE_FEM)
-    solid = cells[80].solid
-    assert solid.shape == (128, 80)              # 2 x the window's rows, columns
-    assert np.array_equal(solid, solid[:, ::-1]) and np.array_equal(solid, solid[::-1, :])
+    assert cells[("pixels", 80)].solid.shape == (128, 80)   # 2 x the window's rows, columns
+    solid = cells[40].solid                                  # the SPH lattice at half of it
+    assert solid.shape == (64, 40)
+    staircase = cells[("pixels", 80)].solid
+    assert np.array_equal(staircase, staircase[:, ::-1])
+    assert np.array_equal(staircase, staircase[::-1, :])
+    # resampled, mirror pairs may differ by rounding where they meet the threshold
+    assert np.count_nonzero(solid != solid[:, ::-1]) <= 4
+    assert np.count_nonzero(solid != solid[::-1, :]) <= 4
     assert np.array_equal(cells[("pixels", 80)].solid[:64, :40], window)
-    assert samples.edge_mismatch(solid) == {"x": 0.0, "y": 0.0}
+    assert samples.edge_mismatch(staircase) == {"x": 0.0, "y": 0.0}
     assert record["porosity"] == pytest.approx(1.0 - window.mean())
     assert record["edge_mismatch"]["x"] > 2.0    # what the window itself measured
 
@@ -191,8 +203,14 @@ def test_every_bad_input_is_refused_naming_key_value_and_remedy(cfg, tmp_path):
          r"samples.sample.porosity = 0.6 is not allowed on a segmented image without "
          r"smoothing.*smoothing_sigma > 0"),
         (dict(image=str(wide), pixel_size=CELL / 32, sph_resolutions=[21], periodicity="wrap"),
-         r"samples.sample: resolution 21 gives 15.75 lattice rows for a cell of 32 x 24 image "
-         r"pixels; allowed: multiples of 4"),
+         r"samples.sample.sph_resolutions: resolution 21 gives 15.75 lattice rows for a cell "
+         r"of 32 x 24 image pixels; allowed: multiples of 4"),
+        (dict(image=str(png), pixel_size=1e-5, labels={"solid": 0, "pore": 0}),
+         r"samples.sample.labels: solid = pore = 0 is not allowed"),
+        (dict(image=str(gray), pixel_size=CELL / 32, threshold=300, periodicity="wrap",
+              sph_resolutions=[32]),
+         r"samples.sample.threshold: at resolution 32 .*no solid pixel; allowed: a threshold "
+         r"that leaves both"),
         (dict(image=str(tmp_path / "d.png"), format="raw", pixel_size=1e-5,
               raw={"shape": [10, 10]}),
          r"values of dtype uint8 for samples.sample.raw.shape = \[10, 10\] \(expected 100\)"),
@@ -227,13 +245,23 @@ def test_a_throat_too_narrow_names_the_resolution_that_resolves_it(cfg):
     samples.build(dict(e, sph_resolutions=[need + need % 2]), COARSE_FEM)
 
 
-def test_a_sample_too_large_for_this_machine_is_refused_before_any_solve(cfg):
+def test_a_sample_too_large_for_this_machine_is_refused_before_any_solve(cfg, tmp_path):
     e = disc_shapes(cfg["sample_defaults"], sph_resolutions=[64])
     cells = {64: samples.shapes_cell(e)}
     with pytest.raises(samples.SampleError, match=r"the finest SPH resolution needs about "
                        r"[0-9]+ MB, more than the 100 MB this machine allows.*lower "
                        r"samples.sample.sph_resolutions"):
         samples.check_geometry(cells, e, COARSE_FEM, memory_limit_mb=100.0)
+    # an FEM ladder past what the direct solver factors: rasters 128 / 256 / 512 of a 1 mm
+    # cell (SuperLU ran out at 4.3 million DOFs, D53)
+    png = write_png(tmp_path / "d.png", disc_solid(32))
+    e = entry(cfg["sample_defaults"], image=str(png), pixel_size=CELL / 32,
+              periodicity="wrap", sph_resolutions=[128])
+    with pytest.raises(samples.SampleError, match=r"the FEM's finest level needs about "
+                       r"4.4e\+06 DOFs .*max_fem_dofs = 1.2e\+06.*lower the first of "
+                       r"samples.sample.sph_resolutions, or cut"):
+        samples.build(e, COARSE_FEM)
+    samples.build(dict(e, sph_resolutions=[64]), COARSE_FEM)
     # the model against the study's measurements (tests/data/study_benchmarks.csv): the Berea
     # model's SPH job at 64 / 128 across peaked at 545 / 1,328 MB, its FEM ladder (finest
     # raster 256) at 2,525 MB, the random medium's SPH at 270 / 288 MB
@@ -247,7 +275,7 @@ def test_a_body_force_above_the_reynolds_limit_is_refused_with_the_force_that_me
     e = disc_shapes(cfg["sample_defaults"], body_forces=[0.2, 50.0])
     k, porosity, throat, nu = 5.5e-9, 0.8, 2.4e-4, 1e-6
     with pytest.raises(samples.SampleError, match=r"body_forces: 50 N/kg give a pore Reynolds "
-                       r"number up to [0-9.]+; allowed: at most sample_defaults.reynolds_limit "
+                       r"number up to [0-9.]+; allowed: at most samples.sample.reynolds_limit "
                        r"= 10.0, i.e. body forces up to ([0-9.]+) N/kg") as err:
         samples.reynolds_check(e, k, porosity, throat, nu)
     allowed = float(err.value.args[0].rsplit("up to ", 1)[1].split()[0])
@@ -269,6 +297,14 @@ def test_the_configuration_refuses_duplicate_names_and_bad_entries(cfg, tmp_path
     bad["samples"] = [{"name": "x", "image": "nowhere.png", "pixel_size": 1e-5}]
     with pytest.raises(study_config.ConfigError, match=r"samples.x.image = 'nowhere.png'"):
         study_config.validate(bad)
+    bad["samples"] = [{"name": "x", "image": "a.png"}]
+    with pytest.raises(study_config.ConfigError, match=r"'pixel_size' is a dependency of "
+                       r"'image'"):
+        study_config.validate(bad)
+    bad["samples"] = [dict(one, body_forces=[0.2, 0.2000001])]
+    with pytest.raises(study_config.ConfigError, match=r"samples.discs.body_forces = \[0.2, "
+                       r"0.2000001\] is not allowed; allowed: distinct values of at most 6"):
+        study_config.validate(bad)
     good = copy.deepcopy(cfg)
     good["samples"] = [one]
     assert study_config.validate(good)
@@ -279,18 +315,35 @@ def test_the_command_line_writes_an_entry_and_refuses_a_second_of_that_name(tmp_
     target = tmp_path / "samples.yaml"
     argv = [str(png), "--pixel-size", str(CELL / 32), "--periodicity", "wrap",
             "--config", str(target)]
-    assert samples.main(argv) == 0
+    assert add_sample.main(argv) == 0
     assert capsys.readouterr().out.strip() == "my_rock"
     written = yaml.safe_load(target.read_text())["samples"]
+    # the resolution: sample_defaults' 64 (whole rows for a square image)
     assert written == [{"name": "my_rock", "image": str(png), "pixel_size": CELL / 32,
                         "solid": "bright", "flow_direction": "x", "periodicity": "wrap",
-                        "sph_resolutions": [32]}]
-    assert samples.main(argv) == 2
+                        "sph_resolutions": [64]}]
+    assert add_sample.main(argv) == 2
     assert "an entry named 'my_rock' is already in" in capsys.readouterr().err
     gray = tmp_path / "gray.png"
     Image.fromarray((np.arange(32 * 32).reshape(32, 32) % 251).astype(np.uint8)).save(gray)
-    assert samples.main([str(gray), "--pixel-size", "1e-5", "--config", str(target)]) == 2
-    assert "needs samples.gray.threshold" in capsys.readouterr().err
+    refused = [
+        ([str(gray), "--pixel-size", "1e-5"], "needs samples.gray.threshold"),
+        ([str(gray), "--pixel-size", "1e-5", "--porosity", "1.5"],
+         "samples.0.porosity = 1.5 is not allowed"),
+        ([str(png), "--pixel-size", "-1", "--name", "other"],
+         "samples.0.pixel_size = -1.0 is not allowed"),
+        ([str(png), "--pixel-size", "1e-5", "--name", "Bad-Name"],
+         "samples.0.name = 'Bad-Name' is not allowed"),
+        # every check before a solve runs before the entry is written
+        ([str(png), "--pixel-size", str(CELL / 32), "--name", "fine", "--resolution", "256"],
+         "max_fem_dofs"),
+    ]
+    for args, message in refused:
+        assert add_sample.main(args + ["--config", str(target)]) == 2
+        assert message in capsys.readouterr().err, message
+    assert [e["name"] for e in yaml.safe_load(target.read_text())["samples"]] == ["my_rock"]
+    assert add_sample.default_resolution((24, 32), 64) == 64
+    assert add_sample.default_resolution((24, 36), 64) == 63      # whole rows: multiples of 3
 
 
 # --- the study's media as entries ----------------------------------------------------------
@@ -318,6 +371,12 @@ def test_the_berea_model_is_an_image_entry_with_its_numbers(cfg):
     digest = hashlib.sha256(np.packbits(cells[64].solid).tobytes()).hexdigest()[:16]
     assert digest == "c4ac8f367330aaa6"
     assert int(cells[256].solid.sum()) == 27722
+    # and its FEM ladder's extrapolation, from the study's k on those rasters, is the study's
+    order, k, error = richardson([5.107807587492375e-10, 5.474899650229289e-10,
+                                  5.651086890657251e-10], 2.0)
+    assert order == pytest.approx(1.059032473515876)
+    assert k == pytest.approx(5.813691183802782e-10, rel=1e-12)
+    assert error == pytest.approx(1.626042931455312e-11, rel=1e-9)
 
 
 def test_the_random_medium_is_a_shapes_entry_with_its_numbers(cfg):
@@ -344,7 +403,7 @@ def test_the_comparison_fits_darcy_and_sets_sph_against_both_fem_references():
     nu = 1e-6
     fem = {"k_darcy": 5.0e-9, "k_extrapolation_error": 5.0e-12, "dofs": 1000,
            "k_ladder": [4.9e-9, 4.99e-9, 5.0e-9], "ladder": [1, 2, 3], "observed_order": 2.0,
-           "wall_s": 3.0, "reynolds": [0.3, 0.6],
+           "wall_s": 3.0, "reynolds": [0.3, 0.6], "asymptotic": True,
            "navier_stokes": [{"body_force": 0.2, "k_ratio": 0.999},
                              {"body_force": 0.4, "k_ratio": 0.996}]}
 

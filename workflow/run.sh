@@ -6,7 +6,7 @@
 #                                                     add an image to config/samples.yaml and
 #                                                     build its comparison (README: Your own
 #                                                     sample; options: python -m
-#                                                     porescale.samples --help)
+#                                                     porescale.add_sample --help)
 #   bash workflow/run.sh setup                        only create or update .venv
 # Each creates the virtual environment .venv if it is missing and (re)installs the project and
 # its pinned dependencies whenever pyproject.toml changed since the last install.
@@ -46,7 +46,7 @@ case "$command" in
   sample)
     # the image path as the caller gave it, from where they are
     if [ $# -lt 1 ]; then
-      python -m porescale.samples --help >&2
+      python -m porescale.add_sample --help >&2
       exit 2
     fi
     image=$1
@@ -61,7 +61,7 @@ case "$command" in
       shift
     done
     [ $# -gt 0 ] && shift
-    name=$(python -m porescale.samples "$image" "${options[@]}")
+    name=$(python -m porescale.add_sample "$image" "${options[@]}")
     echo "added sample '$name' to config/samples.yaml; building target sample_$name" >&2
     snakemake --cores "${CORES:-2}" "sample_$name" "$@"
     echo "report: results/samples/$name/report.html" >&2
