@@ -86,8 +86,11 @@ def berea_model(image, voxel_size, window_origin, cell_size, smoothing_sigma, po
         smooth, pixel, level, record = prepare_image(entry, root=".")
     except SampleError as err:
         raise MediumError(str(err)) from err
-    cell, level = image_raster(smooth, pixel, level, entry, resolution,
-                               record["threshold_porosity"])
+    raster, level = image_raster(smooth, pixel, level, entry, resolution,
+                                 record["threshold_porosity"])
+    # the window (cell_size / voxel_size rounded to whole pixels) stretched to cell_size
+    cell = ImageCell(raster.solid, cell_size / resolution, name=name, close_diagonals=False)
+    cell.closed = raster.closed
     throat = check_medium(cell.solid, name, resolution, min_throat_spacings)
     stages = {"section": record["stages"]["image"] == 1,
               "window": record["stages"]["window"] == 1, "smoothed": smooth,

@@ -360,12 +360,17 @@ def test_the_berea_model_is_an_image_entry_with_its_numbers(cfg):
                  smoothing_sigma=b["smoothing_sigma"], periodicity="wrap",
                  sph_resolutions=[64], min_throat_spacings=med["min_throat_spacings"])
     cells, record = samples.build(user, med["fem"], root=ROOT)
-    study, _ = media.berea_model(ROOT / b["image"], b["voxel_size"], b["window_origin"],
-                                 med["cell_size"], b["smoothing_sigma"], med["porosity"], 64,
-                                 med["min_throat_spacings"])
+    study, stages = media.berea_model(ROOT / b["image"], b["voxel_size"], b["window_origin"],
+                                      med["cell_size"], b["smoothing_sigma"], med["porosity"],
+                                      64, med["min_throat_spacings"])
     for n, fine in zip(record["fem_rasters"], (64, 128, 256)):
         assert n == fine
     assert np.array_equal(cells[64].solid, study.solid)
+    # the study stretches its 187-pixel window to cell_size; the entry keeps the window's size
+    assert study.pixel_size == med["cell_size"] / 64
+    # the random medium's grain size comes from this chord (results/media/berea/geometry.json)
+    assert stages["mean_chord"] == pytest.approx(2.56664691943128e-4, rel=1e-12)
+    assert cells[64].pixel_size == pytest.approx(n_window * b["voxel_size"] / 64, rel=1e-12)
     # the study's numbers (results/summary.json media.berea.porosity, and the raster itself)
     assert cells[64].porosity == 0.576904296875
     digest = hashlib.sha256(np.packbits(cells[64].solid).tobytes()).hexdigest()[:16]
