@@ -35,6 +35,7 @@ import numpy as np
 import yaml
 from scipy import ndimage
 
+from .darcy import darcy_line
 from .geometry import Circle, ImageCell, PeriodicCell, Rectangle, narrowest_gap
 from .pore_space import MediumError, mean_chord, percolates_x, read_vtk_image, throat_width
 
@@ -670,13 +671,7 @@ def comparison(geometry, fem, runs, viscosity):
     sweep = sorted((r for r in runs if r["resolution"] == first), key=lambda r: r["body_force"])
     b = np.array([r["body_force"] for r in sweep])
     u_s = np.array([r["u_superficial"] for r in sweep])
-    if b.size >= 2:
-        slope, intercept = np.polyfit(b, u_s, 1)
-        residual = u_s - (slope * b + intercept)
-        spread = np.sum((u_s - u_s.mean()) ** 2)
-        r2 = 1.0 - float(np.sum(residual**2) / spread) if spread > 0 else 1.0
-    else:
-        slope, intercept, r2 = u_s[0] / b[0], 0.0, 1.0
+    slope, intercept, r2 = darcy_line(b, u_s)
     k_sph = float(viscosity * slope)
     k_per_force = [float(viscosity * u / f) for u, f in zip(u_s, b)]
     k_fem = fem["k_darcy"]

@@ -9,6 +9,7 @@ import numpy as np
 import pandas as pd
 
 from porescale import io, jobs
+from porescale.darcy import darcy_line
 
 smk = snakemake  # noqa: F821
 log = jobs.setup_logging(smk.log[0])
@@ -19,17 +20,10 @@ runs = sorted((io.read_json(p) for p in smk.input.sph), key=lambda r: r["body_fo
 b = np.array([r["body_force"] for r in runs])
 
 
-def fit(u):
-    slope, intercept = np.polyfit(b, u, 1)
-    residual = u - (slope * b + intercept)
-    r2 = 1.0 - float(np.sum(residual**2) / np.sum((u - u.mean()) ** 2))
-    return float(slope), float(intercept), r2
-
-
 u_s = np.array([r["u_superficial"] for r in runs])
 u_i = np.array([r["u_intrinsic"] for r in runs])
-slope, intercept, r2 = fit(u_s)
-slope_i, intercept_i, r2_i = fit(u_i)
+slope, intercept, r2 = darcy_line(b, u_s)
+slope_i, intercept_i, r2_i = darcy_line(b, u_i)
 k_sph = nu * slope
 k_diff = (k_sph - fem["k_darcy"]) / fem["k_darcy"]
 log.info("%s: SPH u_s = %.6g b %+.3g m/s (R^2 = %.6f): k = %.5g m^2; FEM k = %.5g m^2 "
