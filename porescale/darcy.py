@@ -16,3 +16,10 @@ def darcy_line(body_forces, velocities):
     spread = float(np.sum((u - u.mean()) ** 2))
     r2 = 1.0 - float(np.sum(residual**2)) / spread if spread > 0 else 1.0
     return float(slope), float(intercept), r2
+
+
+def with_inertia(k_stokes, ratios, body_forces):
+    """k with inertia [m^2] at each body force: the Stokes k times k_NS / k_Stokes of the
+    FEM's nearest force (``ratios``: [{body_force, k_ratio}], femref.media's)."""
+    return [k_stokes * min(ratios, key=lambda e: abs(e["body_force"] - b))["k_ratio"]
+            for b in body_forces]

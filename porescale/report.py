@@ -588,6 +588,7 @@ def darcy_row(name, medium):
     return [name, f"{m['porosity']:.4f}", f"{m['throat_spacings']:.1f}", num(s["k_darcy"], 5),
             f"{s['r2']:.6f}", num(s["intercept"], 3), num(s["k_eq11"], 5),
             num(m["fem"]["k_darcy"], 5), pct(m["k_rel_diff"], 2, "+"),
+            ", ".join(pct(d, 2, "+") for d in m.get("k_rel_diff_navier_stokes", [])) or "-",
             num(m["fem"]["k_pixels"], 5) if "k_pixels" in m["fem"] else "-",
             pct(m["k_rel_diff_pixels"], 2, "+") if "k_rel_diff_pixels" in m else "-",
             num(m["k_paper"], 3), f"{s['wall_s']:.0f}", f"{m['fem']['wall_s']:.1f}"]
@@ -623,11 +624,14 @@ def media_section(summary, config, figures):
         "reference; the SPH-FEM difference is the check.</p>"
         + table(["medium", "porosity", "throat [dx]", "k SPH [m^2]", "R^2", "intercept "
                  "[m/s]", "k Eq. 11 [m^2]", "k FEM [m^2]", "SPH - FEM",
+                 "SPH k(b) - FEM with inertia, per b",
                  "k FEM, pixel image [m^2]", "SPH - FEM pixels", "k paper [m^2]",
                  "SPH wall [s]", "FEM wall [s]"], rows,
                 "k_darcy = nu x the slope of the superficial velocity against b; k (Eq. 11) "
                 "uses the intrinsic average as the paper does; differences (k_SPH - k_FEM) / "
-                "k_FEM.")
+                "k_FEM; with inertia: SPH's k = nu U / b at each b against the FEM's "
+                "Navier-Stokes k at that b (the Stokes reference times k_NS / k_Stokes on "
+                "the SPH raster's or the coarser disc level's mesh).")
         + "<p>Resolution check: the same medium on finer SPH lattices at the first body "
         "force, against the same FEM permeability (the "
         f"{med['resolution']}-across row is that force's run of the sweep).</p>"

@@ -35,7 +35,7 @@ import numpy as np
 import yaml
 from scipy import ndimage
 
-from .darcy import darcy_line
+from .darcy import darcy_line, with_inertia
 from .geometry import Circle, ImageCell, PeriodicCell, Rectangle, narrowest_gap
 from .pore_space import MediumError, mean_chord, percolates_x, read_vtk_image, throat_width
 
@@ -677,7 +677,7 @@ def comparison(geometry, fem, runs, viscosity):
     k_fem = fem["k_darcy"]
     ns = fem["navier_stokes"]
     # each SPH run at the FEM's nearest force (run names round a force to 6 digits)
-    k_ns = [k_fem * min(ns, key=lambda e: abs(e["body_force"] - f))["k_ratio"] for f in b]
+    k_ns = with_inertia(k_fem, ns, b)
     first_force = float(b[0])
     ladder = sorted((r for r in runs if r["body_force"] == first_force),
                     key=lambda r: r["resolution"])

@@ -43,6 +43,10 @@ def assert_summary_contract(s):
         for key in ("slope", "intercept", "r2", "k_darcy", "k_eq11", "wall_s"):
             assert key in m["sph"], (name, key)
         assert m["k_rel_diff"] == pytest.approx(m["sph"]["k_darcy"] / m["fem"]["k_darcy"] - 1)
+        # against FEM with inertia at each force: further above it than above Stokes
+        assert len(m["k_rel_diff_navier_stokes"]) == len(m["body_forces"])
+        for k, d in zip(m["sph"]["k_per_force"], m["k_rel_diff_navier_stokes"]):
+            assert d >= k / m["fem"]["k_darcy"] - 1 - 1e-12
     assert s["media"]["random"]["cylinder_diameter"] > 0
     for name in ("berea", "random"):
         check = s["media"][name]["resolution_check"]

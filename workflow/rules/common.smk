@@ -97,7 +97,7 @@ SAMPLES = {
 }
 SAMPLE_CODE = source_fingerprint(
     Path(workflow.basedir) / "porescale",
-    only=("samples.py", "pore_space.py", "media.py", "geometry.py"),
+    only=("samples.py", "pore_space.py", "media.py", "media_jobs.py", "geometry.py"),
 )
 
 

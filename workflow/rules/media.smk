@@ -44,6 +44,8 @@ rule medium_berea:
         porosity=MED["porosity"],
         resolution=MED["resolution"],
         min_throat_spacings=MED["min_throat_spacings"],
+        # the image pipeline the model is built by
+        code=SAMPLE_CODE,
     script:
         "../scripts/medium_berea.py"
 
@@ -77,6 +79,7 @@ rule medium_random:
         porosity=MED["porosity"],
         resolution=MED["resolution"],
         min_throat_spacings=MED["min_throat_spacings"],
+        code=SAMPLE_CODE,
     script:
         "../scripts/medium_random.py"
 
@@ -109,6 +112,9 @@ rule fem_medium:
         fem=MED["fem"],
         order=config["fem"]["order"],
         fluid=config["fluid"],
+        # FEM with inertia at each body force of the SPH sweep
+        body_forces=MED["body_forces"],
+        navier_stokes=config["fem"]["navier_stokes"],
         code=FEM_CODE,
     script:
         "../scripts/fem_medium.py"
