@@ -348,9 +348,9 @@ def lattice_solid(cell, resolution):
     dx = cell.lx / resolution
     ny = int(round(cell.ly / dx))
     if abs(ny * dx - cell.ly) > 1e-9 * cell.ly:
-        raise SampleError(f"samples.{cell.name}: resolution {resolution} gives "
-                          f"{cell.ly / dx:g} lattice rows for a {cell.lx} x {cell.ly} m cell; "
-                          f"allowed: resolutions with a whole number of rows")
+        raise SampleError(f"samples.{cell.name}.sph_resolutions: resolution {resolution} "
+                          f"gives {cell.ly / dx:g} lattice rows for a {cell.lx} x {cell.ly} m "
+                          f"cell; allowed: resolutions with a whole number of rows")
     xs = (np.arange(resolution) + 0.5) * dx
     ys = (np.arange(ny) + 0.5) * dx
     X, Y = np.meshgrid(xs, ys, indexing="xy")
