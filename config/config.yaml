@@ -383,8 +383,8 @@ sample_defaults:
                                  # (0, 1]
     fem_dofs_per_surface_cell: 4.2   # FEM DOFs per (cell area / finest surface element
                                      # size^2) [DOFs], > 0
-    max_fem_dofs: 1.2e+6         # largest FEM system of a sample [DOFs], > 0: the largest the
-                                 # direct solver was measured to factor (D53)
+    max_fem_dofs: 1.2e+6         # largest FEM system of a sample [DOFs], > 0: a little above
+                                 # the largest the direct solver was measured to factor (D53)
 
 # What the study counts as met: the report's first screen marks each claim of the paper and
 # each SPH-FEM difference against these (porescale.report.claims, .geometries). See D44.

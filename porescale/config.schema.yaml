@@ -707,7 +707,7 @@ properties:
           fem_dofs_per_surface_cell: {$ref: "#/$defs/positive", default: 4.2, unit: "DOFs",
                                       description: "FEM degrees of freedom per unit of cell area over the square of the finest surface element size"}
           max_fem_dofs: {$ref: "#/$defs/positive", default: 1.2e+6, unit: "DOFs",
-                         description: "largest FEM system of a sample: the largest the direct solver was measured to factor"}
+                         description: "largest FEM system of a sample: a little above the largest the direct solver was measured to factor"}
   targets:
     description: "what the study counts as met: the report's first screen marks each claim of the paper and each SPH-FEM difference against these"
     type: object

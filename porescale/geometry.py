@@ -308,6 +308,11 @@ class ImageCell:
                             check_shapes=False)
 
 
+def fem_geometry(cell):
+    """What the mesher consumes: shapes as they are, an image as its pixel rectangles."""
+    return cell.as_periodic_cell() if isinstance(cell, ImageCell) else cell
+
+
 def close_diagonal_contacts(solid, max_passes=20):
     """Fill the fluid pixels of 2 x 2 checkerboards (periodic), so phases meet along edges.
 

@@ -207,8 +207,3 @@ def load_medium(path):
                          close_diagonals=False)
     return PeriodicCell(float(data["lx"]), float(data["ly"]),
                         tuple(Circle(*map(float, c)) for c in data["circles"]), name=name)
-
-
-def fem_geometry(cell):
-    """What the mesher consumes: circles as they are, an image as its pixel rectangles."""
-    return cell.as_periodic_cell() if isinstance(cell, ImageCell) else cell

@@ -14,9 +14,13 @@ An image entry goes through these steps, in this order (lengths in m, images in 
      opposite edges differ more than ``edge_mismatch_limit`` times as much as neighbouring
      columns (rows) inside it do; ``wrap`` takes it as it is (the Berea model's treatment);
   5. turn it so that the flow direction is x (the solvers drive the flow along x);
-  6. smooth it with a periodic Gaussian of ``smoothing_sigma`` [m], if asked;
+  6. smooth it with a periodic Gaussian of ``smoothing_sigma`` [m], if asked; a segmented
+     image without smoothing is read as the smooth shape its pixels digitise: blurred by
+     ``interpretation_sigma`` pixels and thresholded at its own porosity (its pixels are
+     kept as the staircase the FEM also solves);
   7. resample it (bilinear, periodic) onto each lattice the solvers use, and threshold it
-     there: at 1/2 for an indicator, at ``threshold``, or at the quantile of ``porosity``.
+     there: at ``threshold``, or at the quantile of the porosity (the entry's, or a segmented
+     image's own).
 A shapes entry is a cell of size ``cell`` with circles and axis-aligned rectangles
 (``porescale.geometry.PeriodicCell``): both solvers see the exact shapes.
 
@@ -28,7 +32,6 @@ memory, estimated from the study's own measurements, fits this machine.
 
 import math
 import os
-import re
 from pathlib import Path
 
 import numpy as np
@@ -36,15 +39,13 @@ import yaml
 from scipy import ndimage
 
 from .darcy import darcy_line, with_inertia
-from .geometry import Circle, ImageCell, PeriodicCell, Rectangle, narrowest_gap
+from .geometry import (Circle, ImageCell, PeriodicCell, Rectangle, fem_geometry,
+                       narrowest_gap)
 from .pore_space import MediumError, mean_chord, percolates_x, read_vtk_image, throat_width
 
-NAME_PATTERN = re.compile(r"^[a-z][a-z0-9_]*$")
 FORMATS = {".png": "png", ".tif": "tiff", ".tiff": "tiff", ".raw": "raw", ".vtk": "vtk",
            ".npy": "npy"}
 PERIODICITY = ("mirror", "periodic", "wrap")
-# each FEM raster of an image has twice the pixels across of the one before (femref.media)
-RASTER_REFINEMENT = 2
 
 
 class SampleError(MediumError):
@@ -373,15 +374,20 @@ def memory_estimate(kind, sph_points, fem_surface_cells, model):
                             * fem_surface_cells)}
 
 
-def fem_surface_size(cell, fem_cfg, entry, rasters=None):
-    """Element size [m] at the solid surfaces of the FEM ladder's finest level (an image's
-    finest raster, pixels across in ``rasters``; else the finest mesh level)."""
+def fem_surface_size(fem_cfg, entry, cell_lx, rasters=None, pixel=None):
+    """Element size [m] at the solid surfaces of the finest level of the sample's FEM
+    (femref.media's sizes): an image's finest raster (pixels across in ``rasters``), and
+    the mesh ladder on exact shapes or on a segmented image's own pixels of size ``pixel``
+    [m], whichever is finer."""
+    from femref.media import medium_mesh_sizes
+
+    sizes = []
     if rasters:
-        return min(fem_cfg["surface_size"], 0.5 * cell.lx / max(rasters))
-    surface = fem_cfg["surface_size"]
-    if isinstance(cell, ImageCell):
-        surface = min(surface, 0.5 * cell.pixel_size)
-    return surface / fem_cfg["refinement"] ** entry["fem_rasters"]
+        sizes.append(medium_mesh_sizes(fem_cfg, cell_lx / max(rasters))["surface_size"])
+    if pixel or not rasters:
+        sizes.append(medium_mesh_sizes(fem_cfg, pixel, fem_cfg["refinement"]
+                                       ** entry["fem_rasters"])["surface_size"])
+    return min(sizes)
 
 
 def check_geometry(cells, entry, fem_cfg, rasters=None, staircase_pixel=None,
@@ -418,11 +424,7 @@ def check_geometry(cells, entry, fem_cfg, rasters=None, staircase_pixel=None,
     kind = "image" if "image" in entry else "shapes"
     finest = max(resolutions)
     rows, cols = lattice_solid(cells[finest], finest).shape
-    surface = fem_surface_size(cells[first], fem_cfg, entry, rasters)
-    if staircase_pixel:
-        # the staircase's mesh ladder on the image's own pixels, if finer
-        surface = min(surface, min(fem_cfg["surface_size"], 0.5 * staircase_pixel)
-                      / fem_cfg["refinement"] ** entry["fem_rasters"])
+    surface = fem_surface_size(fem_cfg, entry, cells[first].lx, rasters, staircase_pixel)
     surface_cells = cells[first].lx * cells[first].ly / surface**2
     memory = memory_estimate(kind, rows * cols, surface_cells, entry["memory"])
     limit = memory_limit_mb or entry["memory"]["limit_fraction"] * machine_memory_mb()
@@ -431,7 +433,7 @@ def check_geometry(cells, entry, fem_cfg, rasters=None, staircase_pixel=None,
         raise SampleError(f"{_key(entry)}: the FEM's finest level needs about {dofs:.3g} "
                           f"DOFs (surface elements of {surface:.3g} m), more than "
                           f"{_key(entry)}.memory.max_fem_dofs = "
-                          f"{entry['memory']['max_fem_dofs']:.3g}, the largest system the "
+                          f"{entry['memory']['max_fem_dofs']:.3g}, the limit set by what the "
                           f"direct solver was measured to factor; lower the first of "
                           f"{_key(entry)}.sph_resolutions"
                           + (f" or {_key(entry)}.fem_rasters" if entry["fem_rasters"] > 2
@@ -461,6 +463,8 @@ def build(entry, fem_cfg, root="."):
     image's) FEM rasters, the record of the geometry and its checks."""
     name = entry["name"]
     if "image" in entry:
+        from femref.media import RASTER_REFINEMENT   # what raster_ladder extrapolates with
+
         field, pixel, level, record = prepare_image(entry, root)
         record.pop("stages")
         first = entry["sph_resolutions"][0]
@@ -623,9 +627,6 @@ def fem_reference(cells, record, entry, fem_cfg, fluid, order, navier_stokes, lo
     the coarsest) mesh. Lengths in m, k in m^2, times in s."""
     from femref.cells import MIN_ORDER
     from femref.media import navier_stokes_ratios, raster_ladder, shape_ladder
-
-    def fem_geometry(cell):   # what the mesher consumes: an image as its pixel rectangles
-        return cell.as_periodic_cell() if isinstance(cell, ImageCell) else cell
     first = entry["sph_resolutions"][0]
     if record["kind"] == "image":
         rasters = [(fem_geometry(cells[m]), cells[m].pixel_size, m) for m in record["fem_rasters"]]
