@@ -53,8 +53,10 @@ sph:
     mode: adami                  # adami (minus the fluid's Shepard mean) | quadratic (fit
                                  # extrapolated to the true surface)
     max_ratio: 6.0               # cap of the extrapolation ratio d_solid / d_fluid [1], 1-10
-    min_distance: 0.25           # fluid distances to the surface below this count as it
-                                 # [dx], (0, 1]; also the quadratic fit's least spread
+    min_distance: 0.05           # fluid distances to the surface below this count as it
+                                 # [dx], (0, 1]; see D55
+    min_spread: 0.25             # least spread of a solid particle's fluid neighbours'
+                                 # surface distances for the quadratic fit [dx], (0, 1]
   time_step:                     # see D16
     mode: auto                   # auto: the least of the criteria below | fixed: `fixed`
     fixed: 1.0e-4                # dt of mode fixed [s], > 0, a divisor of
@@ -64,6 +66,9 @@ sph:
     allow_unstable: false        # true: run a fixed dt beyond max_factor anyway [switch]
     cfl: 0.5                     # dt <= cfl h / (c_s + V) [1], (0, 1]; see D49
     viscous: 0.15                # dt <= viscous h^2 / nu [1], (0, 1]
+    viscous_solid: 0.10          # in its place beside solid particles under the quadratic
+                                 # no-slip, whose extrapolation stiffens the coupling [1],
+                                 # (0, 1]; see D55
     viscous_implicit: 0.5        # in its place with implicit_viscosity: the bound of the
                                  # solve's Jacobi sweeps [1], (0, 2]; see D48
     force: 0.25                  # dt <= force sqrt(h / |b|) [1], (0, 1]

@@ -183,17 +183,17 @@ def linear_no_slip(sums, solid_index, surface):
 
 
 @njit(cache=True, inline="always")
-def quadratic_no_slip(sums, depth, linear_u, linear_v, min_distance):
+def quadratic_no_slip(sums, depth, linear_u, linear_v, min_spread):
     """Solid velocity [m/s] from a kernel-weighted least-squares fit v = a n + c n^2 of the
     fluid neighbours' velocities in their distance n from the surface (through zero at
     it): vel_w = -a d_w + c d_w^2, exact for a parabolic throat profile, where the linear
     extrapolation under-drags at second order. Its departure from the linear value is
     bounded by half of it (unbounded, the cylinder cell at 128 across stopped on the
     density guard); where the fit is ill-conditioned (the neighbours' distances spread over
-    less than min_distance) the linear value is kept."""
+    less than min_spread [m]) the linear value is kept."""
     det = sums.d2 * sums.d4 - sums.d3 * sums.d3
     # det / d2^2 is the variance of n under the weights W n^2
-    if not det > min_distance * min_distance * sums.d2 * sums.d2:
+    if not det > min_spread * min_spread * sums.d2 * sums.d2:
         return linear_u, linear_v
     au = (sums.u1 * sums.d4 - sums.u2 * sums.d3) / det
     cu = (sums.u2 * sums.d2 - sums.u1 * sums.d3) / det
@@ -231,7 +231,7 @@ def solid_boundary_values(particles, n_fluid, fluid, eos, domain, lists, surface
             u, v = linear_no_slip(sums, w - n_fluid, surface)
             if surface is not None:
                 u, v = quadratic_no_slip(sums, surface.solid_depth[w - n_fluid], u, v,
-                                         surface.min_distance)
+                                         surface.min_spread)
         else:
             p = eos.background_pressure
             u = v = 0.0

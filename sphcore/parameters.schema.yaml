@@ -109,8 +109,10 @@ $defs:
                  description: "no-slip at solids: Adami's mirror of the Shepard mean, or a fit extrapolated to the true surface"}
           max_ratio: {type: number, minimum: 1, maximum: 10, default: 6.0, unit: "1",
                       description: "cap of the linear extrapolation ratio d_solid / d_fluid"}
-          min_distance: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.25,
+          min_distance: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.05,
                          unit: dx, description: "fluid distances to the surface below this count as it"}
+          min_spread: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.25, unit: dx,
+                       description: "least spread of the fluid neighbours' surface distances for the quadratic fit (else the linear extrapolation)"}
       time_step:
         type: object
         additionalProperties: false
@@ -127,6 +129,8 @@ $defs:
                 description: "acoustic criterion dt <= cfl h / (c_s + V)"}
           viscous: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.15, unit: "1",
                     description: "viscous criterion dt <= viscous h^2 / nu"}
+          viscous_solid: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.10, unit: "1",
+                          description: "in its place in a scene with solid particles under the no-slip extrapolated to the surface, whose extrapolation stiffens the fluid's coupling to the solid"}
           viscous_implicit: {type: number, exclusiveMinimum: 0, maximum: 2, default: 0.5, unit: "1",
                              description: "with implicit_viscosity, the criterion dt <= viscous_implicit h^2 / nu in place of viscous: the bound of its solve's fixed number of Jacobi sweeps"}
           force: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.25, unit: "1",
@@ -156,9 +160,9 @@ $defs:
           implicit_viscosity: {required: [enabled, sweeps, min_step_ratio]}
           transport_velocity: {required: [enabled, background_pressure, courant]}
           wall_repulsion: {required: [enabled, strength, cutoff_ratio, p1, p2]}
-          no_slip: {required: [mode, max_ratio, min_distance]}
+          no_slip: {required: [mode, max_ratio, min_distance, min_spread]}
           time_step: {required: [mode, fixed, max_factor, allow_unstable, cfl, viscous,
-                                 viscous_implicit, force]}
+                                 viscous_solid, viscous_implicit, force]}
           guard: {required: [check_every, max_density_deviation, max_mach]}
 
   run_control:

@@ -116,12 +116,14 @@ class Scheme:
     no_slip_mode: str                       # adami | quadratic
     no_slip_max_ratio: float
     no_slip_min_distance: float             # [dx]
+    no_slip_min_spread: float               # [dx]
     time_step_mode: str                     # auto | fixed
     time_step_fixed: float                  # [s]
     time_step_max_factor: float
     time_step_allow_unstable: bool
     time_step_cfl: float
     time_step_viscous: float
+    time_step_viscous_solid: float
     time_step_viscous_implicit: float
     time_step_force: float
     guard_check_every: int                  # [steps]
@@ -235,11 +237,17 @@ def choose_sound_speed(scene, scheme):
 
 
 def choose_time_step(scene, scheme, sound_speed, sample_interval):
-    """(dt [s], limits) with dt dividing the sample interval into whole steps."""
+    """(dt [s], limits) with dt dividing the sample interval into whole steps. The explicit
+    viscous criterion is ``time_step.viscous_solid`` where solid particles take the no-slip
+    extrapolated to the surface: their velocity is up to ``no_slip.max_ratio`` times the
+    fluid's beside them, which stiffens the viscous coupling to the wall."""
     h = scheme.smoothing_length_ratio * scene.spacing
+    viscous = (scheme.time_step_viscous_solid
+               if scene.n_solid > 0 and scheme.no_slip_mode != "adami"
+               else scheme.time_step_viscous)
     limits = time_step_limits(h, sound_speed, scene.velocity_scale, scheme.viscosity,
                               math.hypot(*scene.body_force), scheme.time_step_cfl,
-                              scheme.time_step_viscous, scheme.time_step_force,
+                              viscous, scheme.time_step_force,
                               scheme.time_step_viscous_implicit
                               if scheme.implicit_viscosity else None)
     binding = binding_limits(scheme, limits)
@@ -340,7 +348,8 @@ def surface_no_slip(scene, scheme):
     solid = np.ascontiguousarray(scene.solid_positions, dtype=np.float64)
     depth = np.maximum(-surface_distances(solid, raster, spacing), 0.0)
     return SurfaceNoSlip(raster, spacing, float(scheme.no_slip_max_ratio),
-                         float(scheme.no_slip_min_distance * scene.spacing), depth,
+                         float(scheme.no_slip_min_distance * scene.spacing),
+                         float(scheme.no_slip_min_spread * scene.spacing), depth,
                          np.zeros(scene.n_fluid))
 
 

@@ -111,6 +111,7 @@ class SurfaceNoSlip(NamedTuple):
     spacing: float                   # [m] of that raster
     max_ratio: float                 # cap of the linear extrapolation ratio d_w / d_f
     min_distance: float              # [m] fluid distances below it count as it
+    min_spread: float                # [m] least spread of those distances for the quadratic fit
     solid_depth: np.ndarray          # (n_solid,) depth [m] of each solid particle, >= 0
     fluid_distance: np.ndarray       # (n_fluid,) [m] of this step, at fluid next to solid
 

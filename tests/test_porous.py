@@ -331,7 +331,7 @@ def test_quadratic_no_slip_extrapolates_a_parabolic_wall_profile_exactly(config)
     # it exactly to the first solid layer under the middle of a face, the linear one leaves
     # an error of the order c d_w (<n^2> / <n> + d_w) that under-drags a narrow throat. The
     # deeper layers see essentially one fluid row (the spread of their neighbours'
-    # distances is below min_distance): they keep the linear value
+    # distances is below min_spread): they keep the linear value
     geometry = square_cell(0.5e-3)
     scene = porous_cell(geometry, 32, 0.2, 1e-6, 1.1)
     dx = scene.spacing
@@ -415,10 +415,10 @@ def test_disordered_particles_do_not_raise_the_effective_viscosity(config):
     assert on_lattice - 0.005 < disordered < on_lattice
 
 
-def test_a_channel_between_solid_walls_has_the_straight_wall_error_of_d52(config):
-    """A full-width solid slab makes a plane channel with k = H^3 / (12 L): the solid
-    particles' no-slip on a straight wall, with nothing else. D52 measured the error as
-    1.0-1.26 / n^2 of k for a gap of n spacings (+1.88% at n = 8, standard error 0.03%)."""
+def _slab_error(config, resolution, gap_spacings, offset):
+    """k / (H^3 / (12 L)) - 1 and its standard error for a plane channel of gap_spacings
+    lattice spacings between solid-particle walls (a full-width slab in the periodic cell),
+    both walls ``offset`` spacings above the lattice faces."""
     import logging
 
     from porescale import config as study_config
@@ -426,12 +426,13 @@ def test_a_channel_between_solid_walls_has_the_straight_wall_error_of_d52(config
     from porescale.averaging import run_cell
     from porescale.geometry import PeriodicCell, Rectangle
 
-    length, resolution = config["cells"]["size"], 16
-    slab = Rectangle(0.0, 0.25 * length, length, 0.75 * length)
+    length = config["cells"]["size"]
+    dx = length / resolution
+    gap = gap_spacings * dx
+    slab = Rectangle(0.0, gap + offset * dx, length, length + offset * dx)
     # a shape spanning the period is refused by default (the fluid would not connect across
     # y); here that is the point: the fluid is a channel in x
     cell = PeriodicCell(length, length, (slab,), name="slab", check_shapes=False)
-    gap = length - (slab.y1 - slab.y0)
     nu, body_force = config["fluid"]["kinematic_viscosity"], config["cells"]["body_force"]
     cells_sph = config["cells"]["sph"]
     record, *_ = run_cell(
@@ -441,7 +442,27 @@ def test_a_channel_between_solid_walls_has_the_straight_wall_error_of_d52(config
         job_params.averaging(cells_sph), config["cells"]["profile_points"],
         cells_sph["profile_snapshots"], logging.getLogger("slab"),
         velocity_scale=body_force * gap ** 2 / (8 * nu))
-    spacings = gap / length * resolution
-    error = record["k_darcy"] / (gap ** 3 / (12 * length)) - 1
-    allowance = 3 * record["standard_error"]
+    return record["k_darcy"] / (gap ** 3 / (12 * length)) - 1, record["standard_error"]
+
+
+def test_a_channel_between_solid_walls_has_the_straight_wall_error_of_d52(config):
+    """A full-width solid slab makes a plane channel with k = H^3 / (12 L): the solid
+    particles' no-slip on a straight wall, with nothing else. D52 measured the error as
+    1.0-1.26 / n^2 of k for a gap of n spacings (+1.88% at n = 8, standard error 0.03%)."""
+    spacings = 8
+    error, standard_error = _slab_error(config, 16, spacings, 0.0)
+    allowance = 3 * standard_error
     assert 1.0 / spacings ** 2 - allowance <= error <= 1.26 / spacings ** 2 + allowance
+
+
+@pytest.mark.parametrize("offset", [0.25, 0.4])
+def test_a_wall_off_the_lattice_faces_is_no_worse_than_one_on_them(config, offset):
+    # the gap of 8 spacings with both walls `offset` spacings above the lattice faces, so
+    # the first fluid row lies 0.5 + offset and 0.5 - offset spacings from its walls.
+    # Measured with no_slip.min_distance = 0.05 (D55): +1.30% (offset 0.25) and +0.22%
+    # (0.4, standard error 0.22%), against +1.88% on the faces; with the earlier floor 0.25,
+    # which made the row 0.1 dx from the wall look 0.25 dx from it: +1.53% and +6.24%
+    spacings = 8
+    error, standard_error = _slab_error(config, 16, spacings, offset)
+    allowance = 3 * standard_error
+    assert -allowance <= error <= 1.26 / spacings ** 2 + allowance

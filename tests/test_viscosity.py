@@ -132,3 +132,36 @@ def test_the_solve_takes_the_no_slip_of_solid_particles_implicitly(config):
     assert solver.implicit_viscosity and nu * solver.dt / h**2 > 0.45
     result = solver.run()
     assert result.steps == 1500 and result.max_density_deviation < 0.015
+
+
+def _array_solver(config, steps, **sph):
+    # the square array of solid fraction 0.1 at 64 across: its lattice puts fluid particles
+    # 0.1 dx below and above the cylinder, velocity scale the Stokes FEM's peak speed
+    from porescale.geometry import cylinder_for_solid_fraction
+    from sphcore.porous import porous_cell
+    from sphcore.simulation import Control, Scheme, Solver
+
+    scheme = Scheme.from_config(config["fluid"], deep_merge(
+        scheme_config(config, config["study_scheme"]), sph))
+    scene = porous_cell(cylinder_for_solid_fraction(0.1, config["cells"]["size"]), 64,
+                        config["cells"]["body_force"], scheme.viscosity,
+                        scheme.smoothing_length_ratio, velocity_scale=0.0172)
+    return Solver(scene, scheme, Control(stop="steps", steps=steps, sample_interval=0.01))
+
+
+def test_the_explicit_step_beside_solid_particles_keeps_the_stiffer_viscous_bound(config):
+    # a solid particle takes up to no_slip.max_ratio times minus the velocity of the fluid
+    # beside it, which stiffens that fluid's viscous coupling: measured on this cell, the
+    # explicit step at 0.15 h^2 / nu (the channels' bound) diverged at step 100 from rest
+    # (density guard, a particle 0.1 dx below the cylinder); at 0.12 and at
+    # viscous_solid = 0.10 it ran to its steady state (k -0.326% against FEM both)
+    explicit_only = {"implicit_viscosity": {"min_step_ratio": 100.0}}
+    solver = _array_solver(config, 300, time_step={"viscous_solid": 0.15}, **explicit_only)
+    assert not solver.implicit_viscosity
+    with pytest.raises(SimulationDiverged):
+        solver.run()
+    solver = _array_solver(config, 300, **explicit_only)
+    h = solver.smoothing_length
+    assert not solver.implicit_viscosity
+    assert solver.dt <= config["sph"]["time_step"]["viscous_solid"] * h * h / 1.0e-6
+    assert solver.run().max_density_deviation < 0.02

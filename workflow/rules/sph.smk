@@ -12,6 +12,9 @@ rule sph_jit:
         "results/logs/sph/jit.log",
     benchmark:
         "results/benchmarks/sph/jit.tsv"
+    # first of all jobs: it needs both cores, and every SPH job waits for it; started after
+    # the one-thread FEM jobs it would wait for the longest of them with one core idle
+    priority: 100
     conda:
         "../envs/study.yaml"
     # the variants compile side by side, one process each (sphcore.jitcache locks the cache)
