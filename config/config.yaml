@@ -66,9 +66,9 @@ sph:
     allow_unstable: false        # true: run a fixed dt beyond max_factor anyway [switch]
     cfl: 0.5                     # dt <= cfl h / (c_s + V) [1], (0, 1]; see D49
     viscous: 0.15                # dt <= viscous h^2 / nu [1], (0, 1]
-    viscous_solid: 0.10          # in its place beside solid particles under the quadratic
-                                 # no-slip, whose extrapolation stiffens the coupling [1],
-                                 # (0, 1]; see D55
+    viscous_solid: 0.08          # in its place in scenes with solid particles under the
+                                 # quadratic no-slip, whose extrapolation stiffens the
+                                 # coupling [1], (0, 1]; see D55
     viscous_implicit: 0.5        # in its place with implicit_viscosity: the bound of the
                                  # solve's Jacobi sweeps [1], (0, 2]; see D48
     force: 0.25                  # dt <= force sqrt(h / |b|) [1], (0, 1]

@@ -129,7 +129,7 @@ $defs:
                 description: "acoustic criterion dt <= cfl h / (c_s + V)"}
           viscous: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.15, unit: "1",
                     description: "viscous criterion dt <= viscous h^2 / nu"}
-          viscous_solid: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.10, unit: "1",
+          viscous_solid: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.08, unit: "1",
                           description: "in its place in a scene with solid particles under the no-slip extrapolated to the surface, whose extrapolation stiffens the fluid's coupling to the solid"}
           viscous_implicit: {type: number, exclusiveMinimum: 0, maximum: 2, default: 0.5, unit: "1",
                              description: "with implicit_viscosity, the criterion dt <= viscous_implicit h^2 / nu in place of viscous: the bound of its solve's fixed number of Jacobi sweeps"}

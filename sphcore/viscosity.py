@@ -20,7 +20,8 @@ system is diagonally dominant (|off-diagonal| = dt/2 D_i against 1 + dt/2 D_i), 
 sweeps from e = v_T - v* converge at the rate (dt/2 D) / (1 + dt/2 D) per sweep; with a
 fixed number of sweeps the step is stable only up to a Fourier number nu dt / h^2 of
 about 0.7 for the stiffest modes (one sweep, D48), hence the time-step criterion
-``time_step.viscous_implicit`` in place of the explicit ``viscous`` one.
+``time_step.viscous_implicit`` in place of the explicit ``viscous`` one (``viscous_solid``
+in scenes with solid particles under the surface no-slip).
 """
 
 import math

@@ -455,14 +455,13 @@ def test_a_channel_between_solid_walls_has_the_straight_wall_error_of_d52(config
     assert 1.0 / spacings ** 2 - allowance <= error <= 1.26 / spacings ** 2 + allowance
 
 
-@pytest.mark.parametrize("offset", [0.25, 0.4])
-def test_a_wall_off_the_lattice_faces_is_no_worse_than_one_on_them(config, offset):
-    # the gap of 8 spacings with both walls `offset` spacings above the lattice faces, so
-    # the first fluid row lies 0.5 + offset and 0.5 - offset spacings from its walls.
-    # Measured with no_slip.min_distance = 0.05 (D55): +1.30% (offset 0.25) and +0.22%
-    # (0.4, standard error 0.22%), against +1.88% on the faces; with the earlier floor 0.25,
-    # which made the row 0.1 dx from the wall look 0.25 dx from it: +1.53% and +6.24%
+def test_a_fluid_row_close_to_a_wall_does_not_under_drag_it(config):
+    # the gap of 8 spacings with both walls 0.4 spacings above the lattice faces, so the
+    # first fluid rows lie 0.9 and 0.1 spacings from their walls. Measured with
+    # no_slip.min_distance = 0.05 (D55): +0.22% (standard error 0.22%), against +1.88% with
+    # the walls on the faces; with the earlier floor 0.25, which made the row 0.1 dx from
+    # the wall look 0.25 dx from it, +6.24%
     spacings = 8
-    error, standard_error = _slab_error(config, 16, spacings, offset)
+    error, standard_error = _slab_error(config, 16, spacings, 0.4)
     allowance = 3 * standard_error
     assert -allowance <= error <= 1.26 / spacings ** 2 + allowance

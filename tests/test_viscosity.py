@@ -153,15 +153,37 @@ def test_the_explicit_step_beside_solid_particles_keeps_the_stiffer_viscous_boun
     # a solid particle takes up to no_slip.max_ratio times minus the velocity of the fluid
     # beside it, which stiffens that fluid's viscous coupling: measured on this cell, the
     # explicit step at 0.15 h^2 / nu (the channels' bound) diverged at step 100 from rest
-    # (density guard, a particle 0.1 dx below the cylinder); at 0.12 and at
-    # viscous_solid = 0.10 it ran to its steady state (k -0.326% against FEM both)
+    # (density guard, a particle 0.1 dx below the cylinder); at 0.12 and 0.10 it ran to its
+    # steady state (k -0.326% against FEM both); the default viscous_solid is 0.12 over
+    # stability.required_margin
     explicit_only = {"implicit_viscosity": {"min_step_ratio": 100.0}}
     solver = _array_solver(config, 300, time_step={"viscous_solid": 0.15}, **explicit_only)
     assert not solver.implicit_viscosity
     with pytest.raises(SimulationDiverged):
         solver.run()
-    solver = _array_solver(config, 300, **explicit_only)
+    solver = _array_solver(config, 1500, **explicit_only)
     h = solver.smoothing_length
     assert not solver.implicit_viscosity
     assert solver.dt <= config["sph"]["time_step"]["viscous_solid"] * h * h / 1.0e-6
     assert solver.run().max_density_deviation < 0.02
+
+
+def test_the_stiffer_viscous_bound_applies_to_scenes_with_the_surface_no_slip_only(config):
+    from porescale.geometry import cylinder_cell
+    from sphcore.porous import porous_cell
+    from sphcore.scenes import poiseuille_channel
+    from sphcore.simulation import Scheme, choose_sound_speed, choose_time_step
+
+    ts = config["sph"]["time_step"]
+    cell = porous_cell(cylinder_cell(0.5e-3), 32, 0.2, 1.0e-6, 1.1)
+    channel = poiseuille_channel(40, WIDTH, FLOW["body_force"], 1.0e-6)
+    cases = [(cell, "cell", {}, ts["viscous_solid"]),
+             (cell, "cell", {"no_slip": {"mode": "adami"}}, ts["viscous"]),
+             (channel, "channel", {}, ts["viscous"])]
+    for scene, kind, sph, factor in cases:
+        scheme = Scheme.from_config(config["fluid"], deep_merge(
+            scheme_config(config, config["study_scheme"], kind), sph))
+        _, limits = choose_time_step(scene, scheme, choose_sound_speed(scene, scheme), 0.01)
+        h = scheme.smoothing_length_ratio * scene.spacing
+        assert limits["viscous"] == pytest.approx(factor * h * h / 1.0e-6)
+    assert ts["viscous_solid"] < ts["viscous"]
