@@ -242,8 +242,7 @@ def choose_time_step(scene, scheme, sound_speed, sample_interval):
     extrapolated to the surface: their velocity is up to ``no_slip.max_ratio`` times the
     fluid's beside them, which stiffens the viscous coupling to the wall."""
     h = scheme.smoothing_length_ratio * scene.spacing
-    viscous = (scheme.time_step_viscous_solid
-               if scene.n_solid > 0 and scheme.no_slip_mode != "adami"
+    viscous = (scheme.time_step_viscous_solid if has_surface_no_slip(scene, scheme)
                else scheme.time_step_viscous)
     limits = time_step_limits(h, sound_speed, scene.velocity_scale, scheme.viscosity,
                               math.hypot(*scene.body_force), scheme.time_step_cfl,
@@ -337,11 +336,17 @@ def scheme_terms(scene, scheme, sound_speed, p0, implicit):
         implicit_viscosity=implicit)
 
 
+def has_surface_no_slip(scene, scheme):
+    """Whether the scene's solid particles take the no-slip extrapolated to the true
+    surface (the quadratic no-slip): it has solid particles and the scheme is not Adami's."""
+    return scene.n_solid > 0 and scheme.no_slip_mode != "adami"
+
+
 def surface_no_slip(scene, scheme):
-    """The :class:`SurfaceNoSlip` of a scene with solid particles and the quadratic no-slip,
-    else None (Adami's no-slip, or no solid). Solids never move, so their depths are taken
+    """The :class:`SurfaceNoSlip` of a scene with the surface no-slip
+    (:func:`has_surface_no_slip`), else None. Solids never move, so their depths are taken
     once."""
-    if scheme.no_slip_mode == "adami" or scene.n_solid == 0:
+    if not has_surface_no_slip(scene, scheme):
         return None
     raster = np.ascontiguousarray(scene.surface_distance, dtype=np.float64)
     spacing = float(scene.surface_spacing)
