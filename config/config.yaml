@@ -248,8 +248,13 @@ stability:
   # dimensionless number (courant, fourier, force_number, compressibility) [1], >= 1
   required_margin: 1.5
   # the stable region the last full study measured, in those numbers [1], > 0 each
-  # (force_number may be added); rule stability_region records whether it still holds
-  measured_region: {courant: 1.499, fourier: 0.2397, compressibility: 0.0327}
+  # (force_number may be added), per scene kind: channel (no solid particles, measured on
+  # the Poiseuille channel) and porous (solid particles: cells, media, samples; measured on
+  # the cylinder cell and the square-array cell of cylinder.viscous_check); rule
+  # stability_region records whether it still holds
+  measured_region:
+    channel: {courant: 1.119, fourier: 0.2397, compressibility: 0.288}
+    porous: {courant: 1.621, fourier: 0.12, compressibility: 0.0327}
   sweeps:                        # the values each channel sweep runs
     time_step_factor: [0.25, 0.5, 1.0, 1.6, 2.0, 2.5, 3.0]   # x the automatic dt [1], > 0
     mach: [0.01, 0.03, 0.1, 0.2, 0.3, 0.5]   # V / c_s, V the peak velocity [1], (0, 1]
@@ -286,6 +291,14 @@ stability:
       wall_repulsion: [0]
       transport_velocity: [0]
       long_run: [10]
+    # the time-step sweep, viscous term explicit, on a square-array cell where the viscous
+    # limit sets dt (at 64 across; at 32 the Courant limit does); see D58
+    viscous_check:
+      solid_fraction: 0.5        # a value of fem.square_array.solid_fractions [1]
+      resolution: 64             # particles across [particles], 8-400
+      end_time: 0.1              # simulated time of each run, k averaged over its last 40%
+                                 # [s], > 0
+      time_step_factor: [1.0, 1.25, 1.5, 1.9, 2.5]   # x the automatic dt [1], > 0
 
 # Porous media of paper section 3.2 (Berea model, random cylinders) and the Darcy sweep.
 media:

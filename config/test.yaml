@@ -50,6 +50,7 @@ stability:
       wall_repulsion: [0]
       transport_velocity: [0]
       long_run: [2]
+    viscous_check: {solid_fraction: 0.1, resolution: 16, end_time: 0.02, time_step_factor: [1.0]}
 cells:
   sph:
     resolutions: [16, 24]

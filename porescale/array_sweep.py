@@ -18,14 +18,16 @@ REPORT_KEYS = ("standard_error", "reynolds", "narrowest_gap_spacings", "refused"
                "wall_s", "ladder")
 
 
-def fem_point(fem_record, solid_fraction):
+def fem_point(fem_record, solid_fraction,
+              parameter="cells.square_array_sph.solid_fractions"):
     """The row of the FEM sweep record (results/fem/square_array.json) at this solid
-    fraction; a fraction the FEM did not solve is refused, naming the ones it did."""
+    fraction; a fraction the FEM did not solve is refused, naming ``parameter`` (the
+    setting that asked for it) and the fractions it did solve."""
     for row in fem_record["points"]:
         if math.isclose(row["solid_fraction"], solid_fraction, rel_tol=1e-9):
             return row
     solved = ", ".join(f"{row['solid_fraction']:g}" for row in fem_record["points"])
-    raise ValueError(f"cells.square_array_sph.solid_fractions: {solid_fraction:g} is not "
+    raise ValueError(f"{parameter}: {solid_fraction:g} is not "
                      f"allowed; allowed: the FEM sweep's fem.square_array.solid_fractions "
                      f"({solved})")
 

@@ -250,6 +250,12 @@ def _semantic_problems(config):
             problems.append(f"cells.square_array_sph.solid_fractions: {c} is not allowed; "
                             f"allowed: values of fem.square_array.solid_fractions (the FEM "
                             f"points it is compared with)")
+    check = config["stability"]["cylinder"]["viscous_check"]["solid_fraction"]
+    if not any(math.isclose(check, f, rel_tol=1e-9)
+               for f in config["fem"]["square_array"]["solid_fractions"]):
+        problems.append(f"stability.cylinder.viscous_check.solid_fraction = {check} is not "
+                        f"allowed; allowed: values of fem.square_array.solid_fractions (the "
+                        f"FEM point its runs are measured against)")
     for n in array["resolutions"]:
         if n not in array["sweep_resolutions"]:
             problems.append(f"cells.square_array_sph.resolutions: {n} is not allowed; allowed: "

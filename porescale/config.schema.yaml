@@ -370,19 +370,37 @@ properties:
             unit: "1"
             description: "fixed time steps run, as multiples of the automatic one"
       measured_region:
-        description: "the stable region as the last full study measured it, in the dimensionless numbers of porescale.stability.stability_numbers"
+        description: "the stable region as the last full study measured it, per scene kind, in the dimensionless numbers of porescale.stability.stability_numbers"
         type: object
         additionalProperties: false
-        required: [courant, fourier, compressibility]
+        required: [channel, porous]
         properties:
-          courant: {$ref: "#/$defs/positive", default: 1.499, unit: "1",
-                    description: "Courant number (c_s + V) dt / h up to which the scheme was measured stable"}
-          fourier: {$ref: "#/$defs/positive", default: 0.2397, unit: "1",
-                    description: "Fourier number nu dt / h^2 up to which the scheme was measured stable"}
-          force_number: {$ref: "#/$defs/positive", unit: "1",
-                         description: "body-force number dt sqrt(|b| / h) up to which the scheme was measured stable; unset: not recorded"}
-          compressibility: {$ref: "#/$defs/positive", default: 0.0327, unit: "1",
-                            description: "compressibility number (imposed relative density variation) up to which the scheme was measured stable"}
+          channel:
+            description: "scenes without solid particles (the validation channels), measured on the Poiseuille channel"
+            type: object
+            additionalProperties: false
+            required: [courant, fourier, compressibility]
+            properties: {courant: {$ref: "#/$defs/positive", default: 1.119, unit: "1",
+                        description: "Courant number (c_s + V) dt / h up to which the scheme was measured stable"},
+              fourier: {$ref: "#/$defs/positive", default: 0.2397, unit: "1",
+                        description: "Fourier number nu dt / h^2 up to which the explicit viscous step was measured stable"},
+              force_number: {$ref: "#/$defs/positive", unit: "1",
+                             description: "body-force number dt sqrt(|b| / h) up to which the scheme was measured stable; unset: not recorded"},
+              compressibility: {$ref: "#/$defs/positive", default: 0.288, unit: "1",
+                                description: "compressibility number (imposed relative density variation) up to which the scheme was measured stable"}}
+          porous:
+            description: "scenes with solid particles (cells, media, samples), measured on the cylinder cell and the viscous check's square-array cell"
+            type: object
+            additionalProperties: false
+            required: [courant, fourier, compressibility]
+            properties: {courant: {$ref: "#/$defs/positive", default: 1.621, unit: "1",
+                        description: "Courant number (c_s + V) dt / h up to which the scheme was measured stable"},
+              fourier: {$ref: "#/$defs/positive", default: 0.12, unit: "1",
+                        description: "Fourier number nu dt / h^2 up to which the explicit viscous step was measured stable"},
+              force_number: {$ref: "#/$defs/positive", unit: "1",
+                             description: "body-force number dt sqrt(|b| / h) up to which the scheme was measured stable; unset: not recorded"},
+              compressibility: {$ref: "#/$defs/positive", default: 0.0327, unit: "1",
+                                description: "compressibility number (imposed relative density variation) up to which the scheme was measured stable"}}
       sweeps:
         description: "the values of each channel sweep (one parameter varied alone per sweep)"
         type: object
@@ -417,10 +435,29 @@ properties:
         description: "the same sweeps on the cylinder cell (cells.cylinder), errors in k against the FEM"
         type: object
         additionalProperties: false
-        required: [resolution, end_time, error_bound, sweeps]
+        required: [resolution, end_time, error_bound, sweeps, viscous_check]
         properties:
           resolution: {type: integer, minimum: 8, maximum: 200, default: 32, unit: "particles",
                        description: "particles across the cell"}
+          viscous_check:
+            description: "the time-step sweep, viscous term explicit, on a square-array cell where the viscous limit sets the time step"
+            type: object
+            additionalProperties: false
+            required: [solid_fraction, resolution, end_time, time_step_factor]
+            properties:
+              solid_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.785, default: 0.5, unit: "1",
+                               description: "solid area fraction of the cell, a value of fem.square_array.solid_fractions"}
+              resolution: {type: integer, minimum: 8, maximum: 400, default: 64, unit: "particles",
+                           description: "particles across the cell"}
+              end_time: {$ref: "#/$defs/positive", default: 0.1, unit: "s",
+                         description: "simulated time of each run (k averaged over its last 40%)"}
+              time_step_factor:
+                type: array
+                minItems: 1
+                items: {$ref: "#/$defs/positive"}
+                default: [1.0, 1.25, 1.5, 1.9, 2.5]
+                unit: "1"
+                description: "fixed time steps run, as multiples of the automatic one"
           end_time: {$ref: "#/$defs/positive", default: 0.5, unit: "s",
                      description: "simulated time of each cell run (k averaged over its last 40%)"}
           error_bound: {$ref: "#/$defs/positive", default: 0.1, unit: "1",

@@ -2,7 +2,10 @@
 
 Reads the entries of the stability study (``porescale.stability``), each of which records the
 dimensionless numbers of its run, and states the region in those numbers, so that it
-applies to scenes at other resolutions and forcings than the ones swept.
+applies to scenes at other resolutions and forcings than the ones swept. The region is
+measured and applied per scene kind (:data:`KINDS`): solid particles under the surface
+no-slip stiffen the explicit viscous coupling (docs/decisions.md, D55, D58), so a channel's
+edge says nothing about a porous cell's.
 """
 
 import math
@@ -70,6 +73,27 @@ def stable_region(entries, criteria):
     return region
 
 
+# the scene kinds the region is stated for: channel (walls, no solid particles; measured on
+# the Poiseuille channel) and porous (solid particles; measured on the cylinder cell and the
+# square-array cell of stability.cylinder.viscous_check)
+KINDS = ("channel", "porous")
+
+
+def scene_kind(scene):
+    """The kind of region that applies to ``scene``: porous if it has solid particles."""
+    return "porous" if scene.n_solid > 0 else "channel"
+
+
+def criteria_of_kind(kind, sph):
+    """The time-step factors ({"courant": cfl, "fourier": viscous bound, "force_number":
+    force}) of the ``sph`` section that set the automatic step of a scene of ``kind``: a
+    porous scene under the surface no-slip takes time_step.viscous_solid."""
+    ts = sph["time_step"]
+    surface = kind == "porous" and sph["no_slip"]["mode"] != "adami"
+    return {"courant": ts["cfl"], "fourier": ts["viscous_solid" if surface else "viscous"],
+            "force_number": ts["force"]}
+
+
 def default_margins(numbers, region):
     """{number: stable_up_to / value} of one scene's numbers (> 1: inside, with margin)."""
     return {k: (region[k]["stable_up_to"] / v if v > 0 else math.inf)
@@ -78,19 +102,29 @@ def default_margins(numbers, region):
 
 
 
-def check_defaults(config, region, required_margin):
-    """Every default scene (:func:`default_scenes`) against ``region`` ({number:
-    {"stable_up_to": ...}}): its numbers, margins (stable_up_to / value), whether it is
-    inside (every margin >= 1) and whether it meets ``required_margin``, which applies to
-    the automatic time step and sound speed (a fixed step need only be inside)."""
+# the margins are ratios of products of floats: a margin equal to the required one may
+# come out a rounding error below it
+ROUNDING = 1e-9
+
+
+def check_defaults(config, regions, required_margin):
+    """Every default scene (:func:`default_scenes`) against the region of its kind
+    (``regions``: {kind: {number: {"stable_up_to": ...}}}, :func:`scene_kind`): its kind,
+    numbers, margins (stable_up_to / value), whether it is inside (every margin >= 1) and
+    whether it meets ``required_margin``, which applies to the automatic time step and sound
+    speed (a fixed step need only be inside)."""
     out = []
     for label, scene, scheme, sample, automatic in default_scenes(config):
+        kind = scene_kind(scene)
+        region = regions[kind]
         numbers = scene_numbers(scene, scheme, sample)
         margins = default_margins({k: v for k, v in numbers.items() if k in region}, region)
         least = min(margins.values(), default=math.inf)
-        out.append({"scene": label, "automatic": automatic, "numbers": numbers,
-                    "margins": margins, "inside": least >= 1.0,
-                    "margin_met": least >= (required_margin if automatic else 1.0)})
+        required = required_margin if automatic else 1.0
+        out.append({"scene": label, "kind": kind, "automatic": automatic,
+                    "numbers": numbers, "margins": margins,
+                    "inside": least >= 1.0 - ROUNDING,
+                    "margin_met": least >= required * (1.0 - ROUNDING)})
     return out
 
 

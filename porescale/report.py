@@ -757,15 +757,18 @@ def region_section(summary):
     region = summary.get("stability_region")
     if not region:
         return ""
-    numbers = list(region["region"])
+    regions = region["regions"]
+    numbers = list(next(iter(regions.values())))
 
-    def bound(k, which):
-        v = region["region"][k][which]
+    def bound(kind, k, which):
+        v = regions[kind][k][which]
         return "-" if v is None else num(v, 3)
 
-    rows = [[label] + [bound(k, which) for k in numbers] + ["", ""]
+    rows = [[label, kind] + [bound(kind, k, which) for k in numbers] + ["", ""]
+            for kind in regions
             for label, which in (("stable up to", "stable_up_to"),
                                  ("unstable from", "unstable_from"))]
+
     def cell(d, k):
         if k not in d["numbers"]:
             # the viscous term implicit: its bound is the time-step criterion, not the region
@@ -775,17 +778,20 @@ def region_section(summary):
         return num(d["numbers"][k], 3)
 
     for d in region["defaults"]:
-        rows.append([html.escape(d["scene"])] + [cell(d, k) for k in numbers]
+        rows.append([html.escape(d["scene"]), d["kind"]] + [cell(d, k) for k in numbers]
                     + ["automatic" if d["automatic"] else "fixed",
                        "yes" if d["margin_met"] else "<b>no</b>"])
     return (
-        "<p>The region measured by the time-step and sound-speed sweeps. Below: every default "
-        "scene of the study, with its margin (stable-up-to over its value) in brackets "
-        "(\"implicit\": the scene takes the viscous term implicitly, whose bound is "
-        "sph.time_step.viscous_implicit, not this region); "
-        f"required: x{region['required_margin']:g} for the automatic time step and sound "
-        "speed.</p>"
-        + table(["", *numbers, "time step", "margin met"], rows,
+        "<p>The region measured by the time-step and sound-speed sweeps, per scene kind: "
+        "channel (no solid particles; the channel sweeps) and porous (solid particles; the "
+        "cylinder-cell sweeps and the square-array viscous check), because solid particles "
+        "under the surface no-slip lower the explicit step's Fourier edge. Below: every "
+        "default scene of the study, with its kind and, in brackets, its margin "
+        "(stable-up-to of its kind over its value) (\"implicit\": the scene takes the "
+        "viscous term implicitly, whose bound is sph.time_step.viscous_implicit, not this "
+        f"region); required: x{region['required_margin']:g} for the automatic time step and "
+        "sound speed.</p>"
+        + table(["", "kind", *numbers, "time step", "margin met"], rows,
                 "Dimensionless numbers of an explicit weakly compressible run: Courant (c_s + "
                 "V) dt / h, Fourier nu dt / h^2, force number dt sqrt(|b| / h), "
                 "compressibility max(V^2, nu V / L, |b| L) / c_s^2."))

@@ -240,9 +240,9 @@ def _history(result):
 
 def run_cell_case(parameter, value, geometry, resolution, fluid, sph, body_force, end_time,
                   k_reference, reynolds_reference, error_bound, seed=0, average_fraction=0.4,
-                  steady=None):
+                  steady=None, velocity_scale=None, case=None):
     """One stability run on a porous cell (e.g. the cylinder cell); returns the
-    ``stability`` entry of SUMMARY.md (case = geometry.name).
+    ``stability`` entry of SUMMARY.md (case: ``case``, by default geometry.name + "_cell").
 
     The run goes for ``end_time`` [s], or until the steady test (``steady``: the cells'
     run_control) has held and the last ``average_fraction`` of the run is steady
@@ -253,14 +253,16 @@ def run_cell_case(parameter, value, geometry, resolution, fluid, sph, body_force
     below the Stokes value, so there the error is recorded but not used to classify.
     Parameters as in :func:`run_case`; ``reynolds`` scales the body force so that the FEM's
     pore Reynolds number (``reynolds_reference`` at ``body_force``) becomes ``value``, and
-    ``transport_velocity`` = 0 switches the transport velocity off.
+    ``transport_velocity`` = 0 switches the transport velocity off. ``velocity_scale``
+    [m/s]: the scene's (sound speed, Courant limit), by default porous_cell's estimate.
     """
     nu = fluid["kinematic_viscosity"]
     scheme = Scheme.from_config(fluid, sph)
     forced, disorder, end_time = apply_sweep_value(
         parameter, value, scheme, end_time, lambda re: body_force * re / reynolds_reference)
     body_force = body_force if forced is None else forced
-    scene = porous_cell(geometry, resolution, body_force, nu, scheme.smoothing_length_ratio)
+    scene = porous_cell(geometry, resolution, body_force, nu, scheme.smoothing_length_ratio,
+                        velocity_scale=velocity_scale)
     if disorder > 0.0:
         rng = np.random.default_rng(seed)
         n = scene.n_fluid
@@ -273,7 +275,8 @@ def run_cell_case(parameter, value, geometry, resolution, fluid, sph, body_force
         scene.positions[~inside] = moved[~inside]
     control, steps_cap = scene_control(parameter, value, scene, scheme, end_time,
                                        steady=steady)
-    entry = {"case": f"{geometry.name}_cell", "parameter": parameter, "value": float(value),
+    entry = {"case": case or f"{geometry.name}_cell", "parameter": parameter,
+             "value": float(value),
              "resolution": int(resolution), "body_force": float(body_force),
              "numbers": scene_numbers(scene, scheme, control.sample_interval)}
     until = None if parameter in RUN_TO_THE_END else verdict_known(average_fraction)

@@ -70,14 +70,20 @@ def assert_summary_contract(s):
         assert all(0.99 < k / m["fem"]["k_darcy"] <= 1.0 for k in m["fem"]["k_navier_stokes"])
     # the stable region and where every default scene sits in it
     region = s["stability_region"]
-    assert set(region["region"]) == {"courant", "fourier", "force_number", "compressibility"}
+    # one region per scene kind (D58)
+    assert set(region["regions"]) == {"channel", "porous"}
+    for kind in region["regions"].values():
+        assert set(kind) == {"courant", "fourier", "force_number", "compressibility"}
     labels = [d["scene"] for d in region["defaults"]]
     assert any(lbl.startswith("cylinder cell") for lbl in labels)
     assert any(lbl.startswith("media") for lbl in labels)
     for d in region["defaults"]:
+        assert d["kind"] == ("channel" if d["scene"].startswith(("poiseuille", "couette"))
+                             else "porous"), d["scene"]
         # a scene that takes the viscous term implicitly has no Fourier bound (D48)
-        assert set(d["numbers"]) <= set(region["region"])
-        assert set(region["region"]) - set(d["numbers"]) <= {"fourier"}
+        numbers = set(region["regions"][d["kind"]])
+        assert set(d["numbers"]) <= numbers
+        assert numbers - set(d["numbers"]) <= {"fourier"}
     # the one JIT compile, apart from the runs; the cells' averaging and its precision
     assert s["sph_jit"]["compile_s"] > 0.0 and set(s["sph_jit"]["per_scheme_s"])
     for cell in ("square", "cylinder"):

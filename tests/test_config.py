@@ -128,7 +128,8 @@ OVERRIDE_SECTIONS = ("schemes", "channel_overrides")
 WITHOUT_DEFAULT = {
     "cells.sph.run_control.sample_interval",     # run_control.sample_interval
     "media.run_control.sample_interval",         # run_control.sample_interval
-    "stability.measured_region.force_number",    # not recorded
+    "stability.measured_region.channel.force_number",    # not recorded
+    "stability.measured_region.porous.force_number",     # not recorded
 }
 
 

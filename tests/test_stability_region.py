@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from porescale.region import check_defaults, stable_region
+from porescale.region import check_defaults, criteria_of_kind, scene_kind, stable_region
 from porescale.stability import stability_numbers
 
 
@@ -69,14 +69,56 @@ def test_a_time_step_failure_is_charged_to_the_criterion_that_set_the_step():
     assert not region["force_number"]["bounded"]
 
 
+def test_a_porous_scene_is_charged_and_checked_against_its_own_kind(config):
+    from porescale.geometry import cylinder_cell
+    from sphcore.porous import porous_cell
+    from sphcore.scenes import poiseuille_channel
+
+    cell = porous_cell(cylinder_cell(0.5e-3), 16, 0.2, 1.0e-6, 1.1)
+    assert scene_kind(cell) == "porous"
+    assert scene_kind(poiseuille_channel(20, 1e-3, 0.02, 1e-6)) == "channel"
+    from porescale.config import scheme
+
+    ts = config["sph"]["time_step"]
+    study = scheme(config, config["study_scheme"])
+    assert study["no_slip"]["mode"] != "adami"
+    # the porous scenes' explicit step is set by the stiffer bound (D55): a run at 1.9 x it
+    # is charged to the Fourier number, not to the Courant number
+    porous = criteria_of_kind("porous", study)
+    assert porous["fourier"] == ts["viscous_solid"]
+    assert criteria_of_kind("channel", study)["fourier"] == ts["viscous"]
+    adami = {**study, "no_slip": {**study["no_slip"], "mode": "adami"}}
+    assert criteria_of_kind("porous", adami)["fourier"] == ts["viscous"]
+    f = ts["viscous_solid"]
+    entries = [_entry("cell", "time_step_factor", True, courant=0.2 * 1.5, fourier=1.5 * f),
+               _entry("cell", "time_step_factor", False, courant=0.2 * 1.9, fourier=1.9 * f)]
+    region = stable_region(entries, porous)
+    assert region["fourier"]["stable_up_to"] == 1.5 * f
+    assert region["fourier"]["unstable_from"] == 1.9 * f
+    assert region["courant"]["unstable_from"] is None
+    # each default scene is checked against the region of its kind only
+    wide = {"courant": {"stable_up_to": 10.0}, "fourier": {"stable_up_to": 10.0},
+            "compressibility": {"stable_up_to": 10.0}}
+    narrow = {k: {"stable_up_to": 1e-6} for k in wide}
+    for kinds, failing in ((("channel", "porous"), ()), (("porous",), ("channel",)),
+                           (("channel",), ("porous",))):
+        regions = {k: (wide if k in kinds else narrow) for k in ("channel", "porous")}
+        checked = check_defaults(config, regions, 1.5)
+        assert {d["kind"] for d in checked} == {"channel", "porous"}
+        for d in checked:
+            assert d["margin_met"] == (d["kind"] not in failing), (d["scene"], kinds)
+
+
 def test_every_default_scene_is_inside_the_measured_region_with_the_margin(config):
     """The automatic time step and sound speed of every default scene (channels, cells at
-    every resolution, the media at every body force) sit inside the region the stability
-    study measured, by stability.required_margin; the paper's fixed step at least inside."""
+    every resolution, the media at every body force) sit inside the region of its kind the
+    stability study measured, by stability.required_margin; the paper's fixed step at
+    least inside."""
     measured = config["stability"]["measured_region"]
-    region = {k: {"stable_up_to": v} for k, v in measured.items()}
+    regions = {kind: {k: {"stable_up_to": v} for k, v in numbers.items()}
+               for kind, numbers in measured.items()}
     margin = config["stability"]["required_margin"]
-    checked = check_defaults(config, region, margin)
+    checked = check_defaults(config, regions, margin)
     labels = [d["scene"] for d in checked]
     assert any("cylinder cell 128" in s for s in labels)
     assert any("media" in s and "0.8" in s for s in labels)
@@ -84,7 +126,7 @@ def test_every_default_scene_is_inside_the_measured_region_with_the_margin(confi
     assert any("fourier" not in d["numbers"] for d in checked)   # implicit viscosity
     for d in checked:
         # a scene whose viscous term is implicit has no Fourier bound
-        assert set(d["margins"]) == set(measured) & set(d["numbers"]), d["scene"]
+        assert set(d["margins"]) == set(measured[d["kind"]]) & set(d["numbers"]), d["scene"]
         least = min(d["margins"], key=d["margins"].get)
         required = margin if d["automatic"] else 1.0
         assert d["margins"][least] >= required, (
@@ -116,3 +158,36 @@ def test_a_stability_run_stops_once_its_verdict_is_known():
     late({"time": [0.2], "steady": [True]})
     assert not late({"time": [0.4], "steady": [False]})      # not steady at that sample
     assert late({"time": [0.41], "steady": [True]})
+
+
+def test_the_porous_viscous_check_runs_its_cell_explicitly_against_the_navier_stokes_fem(
+        config):
+    import logging
+
+    from porescale.config import scheme, with_explicit_viscosity
+    from porescale.sweeps import porous_viscous_check
+
+    # the FEM sweep's point at this solid fraction, as results/fem/square_array.json has it
+    point = {"solid_fraction": 0.1, "k_navier_stokes": 3.94e-8, "reynolds": 5.76,
+             "peak_speed": 0.0172, "body_force": config["cells"]["body_force"]}
+    # at 64 across the viscous limit sets the automatic step (at 32 the Courant limit does)
+    values = {"solid_fraction": 0.1, "resolution": 64, "end_time": 0.002,
+              "time_step_factor": [1.0, 1.5]}
+    sph = with_explicit_viscosity(scheme(config, config["study_scheme"]))
+    record = porous_viscous_check(values, {"error_bound": 0.1}, 0, config["fluid"], sph,
+                                  config["cells"]["size"], config["cells"]["body_force"],
+                                  {"points": [point]}, logging.getLogger("test"))
+    assert record["parameter"] == "viscous_check"
+    ts = config["sph"]["time_step"]
+    for e, factor in zip(record["entries"], values["time_step_factor"]):
+        assert e["case"] == "square_array_c0.1_n64" and "solid fraction 0.1" in e["label"]
+        # explicit: the run has a Fourier number, the stiffer bound's times the factor (the
+        # automatic dt is rounded down to a whole number of steps per sample)
+        bound = factor * ts["viscous_solid"]
+        assert 0.99 * bound <= e["numbers"]["fourier"] <= bound
+        assert e["parameter"] == "time_step_factor" and e["steps"] > 0
+    with pytest.raises(ValueError, match="stability.cylinder.viscous_check.solid_fraction"):
+        porous_viscous_check({**values, "solid_fraction": 0.2}, {"error_bound": 0.1}, 0,
+                             config["fluid"], sph, config["cells"]["size"],
+                             config["cells"]["body_force"], {"points": [point]},
+                             logging.getLogger("test"))

@@ -5,9 +5,10 @@
 STAB = config["stability"]
 # one job per swept parameter, each on one thread: the scenes are small (20-32 particles
 # across), where two 1-thread runs side by side do more than one on two threads, and a job
-# fits beside a 1-thread FEM job; the channel's time-step sweep at 80 across is its own job
+# fits beside a 1-thread FEM job; each kind's explicit time-step sweep where the viscous
+# limit sets dt (the channel at 80 across, a square-array cell) is its own job
 CHANNEL_SWEEPS = list(STAB["sweeps"]) + ["viscous_check"]
-CYLINDER_SWEEPS = list(STAB["cylinder"]["sweeps"])
+CYLINDER_SWEEPS = list(STAB["cylinder"]["sweeps"]) + ["viscous_check"]
 
 
 rule stability_channel_sweep:
@@ -98,6 +99,10 @@ rule stability_cell_sweep:
         script=workflow.source_path("../scripts/stability_cell.py"),
         jit=SPH_JIT,
         fem="results/fem/cylinder/fem.json",
+        # the viscous check's cell is a point of the FEM's square-array sweep
+        array_fem=lambda w: (
+            ["results/fem/square_array.json"] if w.parameter == "viscous_check" else []
+        ),
     output:
         "results/stability/cylinder/{parameter}.json",
     log:
@@ -113,13 +118,27 @@ rule stability_cell_sweep:
         mem_mb=1000,
         runtime=15,
     params:
-        stability={k: v for k, v in STAB["cylinder"].items() if k != "sweeps"},
-        values=lambda w: STAB["cylinder"]["sweeps"][w.parameter],
+        stability={
+            k: v
+            for k, v in STAB["cylinder"].items()
+            if k not in ("sweeps", "viscous_check")
+        },
+        values=lambda w: (
+            STAB["cylinder"]["viscous_check"]
+            if w.parameter == "viscous_check"
+            else STAB["cylinder"]["sweeps"][w.parameter]
+        ),
         seed=STAB["seed"],
         geometry=job_params.cell_geometry(config, "cylinder"),
         body_force=config["cells"]["body_force"],
         fluid=config["fluid"],
-        sph=sph_scheme(STUDY_SCHEME),
+        # the viscous check measures the explicit step's viscous bound beside solid
+        # particles (sph.time_step.viscous_solid), which the explicit porous runs rely on
+        sph=lambda w: (
+            study_config.with_explicit_viscosity(sph_scheme(STUDY_SCHEME))
+            if w.parameter == "viscous_check"
+            else sph_scheme(STUDY_SCHEME)
+        ),
         # the cells' steady test, which ends a run once its verdict is known
         steady={
             k: {**config["run_control"], **config["cells"]["sph"]["run_control"]}[k]

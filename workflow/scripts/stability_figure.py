@@ -23,13 +23,11 @@ import textwrap  # noqa: E402
 # sweep gets its own
 CATEGORICAL = ("artificial_stress", "xsph", "wall_repulsion", "transport_velocity",
                "long_run")
-# a sweep repeated at another resolution (the viscous check) is a panel of its own
-if "resolution" in table:
-    several = table.groupby("parameter")["resolution"].nunique()
-    base = table["resolution"].mode().iloc[0]
-    table["parameter"] = [
-        f"{q} at {r:g} across" if several[q] > 1 and r != base else q
-        for q, r in zip(table["parameter"], table["resolution"])]
+# a sweep repeated on another scene (the viscous check) is a panel of its own, titled by
+# the scene's label
+if "label" in table:
+    table["parameter"] = [q if pd.isna(label) else f"{q}\n{label}"
+                          for q, label in zip(table["parameter"], table["label"])]
 params = list(dict.fromkeys(table["parameter"]))
 numeric = [q for q in params if q not in CATEGORICAL]
 variants = [q for q in params if q in CATEGORICAL]
@@ -71,7 +69,7 @@ for ax, name in zip(axes.ravel(), panels):
         ax.semilogy(x[unmeasured], np.full(unmeasured.sum(), 1.3 * bottom), "o", mfc="none",
                     color="C0", label="stable (no steady error: short run)")
     # a sweep at another resolution has its own default run (factor 1) as reference
-    own = sub[(sub["value"] == 1.0) & sub["parameter"].str.contains(" across")]
+    own = sub[(sub["value"] == 1.0) & sub["parameter"].str.contains("\n")]
     ref = float(own["error"].iloc[0]) if len(own) else reference
     if ref is not None and np.isfinite(ref):
         ax.axhline(ref, color="0.4", ls="--", lw=1, label="default settings")
@@ -88,7 +86,7 @@ for ax, name in zip(axes.ravel(), panels):
         ax.set_xlim(-0.5, len(x) - 0.5)
         ax.set_xlabel("scheme variant")
     else:
-        ax.set_xlabel(name.replace("_", " "))
+        ax.set_xlabel(name.replace("_", " "), fontsize=8)
     ax.set_ylabel(ylabel)
     ax.set_ylim(bottom, 2.0)
     ax.grid(which="both", alpha=0.3)
