@@ -254,7 +254,7 @@ stability:
   # stability_region records whether it still holds
   measured_region:
     channel: {courant: 1.119, fourier: 0.2397, compressibility: 0.288}
-    porous: {courant: 1.621, fourier: 0.12, compressibility: 0.0327}
+    porous: {courant: 1.621, fourier: 0.1277, compressibility: 0.0327}
   sweeps:                        # the values each channel sweep runs
     time_step_factor: [0.25, 0.5, 1.0, 1.6, 2.0, 2.5, 3.0]   # x the automatic dt [1], > 0
     mach: [0.01, 0.03, 0.1, 0.2, 0.3, 0.5]   # V / c_s, V the peak velocity [1], (0, 1]
@@ -298,7 +298,7 @@ stability:
       resolution: 64             # particles across [particles], 8-400
       end_time: 0.1              # simulated time of each run, k averaged over its last 40%
                                  # [s], > 0
-      time_step_factor: [1.0, 1.25, 1.5, 1.9, 2.5]   # x the automatic dt [1], > 0
+      time_step_factor: [1.0, 1.25, 1.5, 1.6, 1.75, 1.9]   # x the automatic dt [1], > 0
 
 # Porous media of paper section 3.2 (Berea model, random cylinders) and the Darcy sweep.
 media:

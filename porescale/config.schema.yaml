@@ -395,7 +395,7 @@ properties:
             required: [courant, fourier, compressibility]
             properties: {courant: {$ref: "#/$defs/positive", default: 1.621, unit: "1",
                         description: "Courant number (c_s + V) dt / h up to which the scheme was measured stable"},
-              fourier: {$ref: "#/$defs/positive", default: 0.12, unit: "1",
+              fourier: {$ref: "#/$defs/positive", default: 0.1277, unit: "1",
                         description: "Fourier number nu dt / h^2 up to which the explicit viscous step was measured stable"},
               force_number: {$ref: "#/$defs/positive", unit: "1",
                              description: "body-force number dt sqrt(|b| / h) up to which the scheme was measured stable; unset: not recorded"},
@@ -455,7 +455,7 @@ properties:
                 type: array
                 minItems: 1
                 items: {$ref: "#/$defs/positive"}
-                default: [1.0, 1.25, 1.5, 1.9, 2.5]
+                default: [1.0, 1.25, 1.5, 1.6, 1.75, 1.9]
                 unit: "1"
                 description: "fixed time steps run, as multiples of the automatic one"
           end_time: {$ref: "#/$defs/positive", default: 0.5, unit: "s",
