@@ -13,8 +13,8 @@ fluid:
 # The base SPH scheme: the paper's. `schemes` below override parts of it.
 sph:
   smoothing_length_ratio: 1.1    # h / dx [1], 0.8-2.0 (paper: 1.1, fixed)
-  skin_ratio: 0.2                # Verlet-list skin / h [1], 0-1; lists rebuilt after skin/2
-                                 # of motion; see D22
+  skin_ratio: 0.2                # Verlet-list skin / h [1], 0-1; lists rebuilt once a pair's
+                                 # distance may have changed by the skin; see D22, D59
   sort_by_cell: true             # fluid particles back in lattice order at each list rebuild
                                  # [switch]; see D27
   viscosity_softening: 0.01      # eta^2 / h^2 of the Morris viscous term [1], (0, 1]; D10

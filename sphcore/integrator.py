@@ -26,7 +26,7 @@ import numpy as np
 from numba import njit, prange
 
 from .boundaries import fluid_surface_distances, solid_boundary_values
-from .neighbours import bin_particles, build_verlet_list, max_displacement
+from .neighbours import bin_particles, build_verlet_list, pair_distance_change_bound
 from .rates import equation_of_state, fluid_rates, summation_density
 from .terms import store_pressure_terms
 from .viscosity import implicit_viscous_correction
@@ -289,7 +289,8 @@ def advance(n_steps, dt, particles, n, fluid, eos, domain, lists, terms, guard, 
 
     Guard checks run every ``guard.check_every`` steps and after the last step, so a
     divergence is caught within check_every steps of its first sign. The lists are rebuilt
-    when a particle has moved skin / 2 [m]; sort_spacing > 0 [m]: the fluid particles are
+    once a pair's distance may have changed by the skin [m]
+    (:func:`sphcore.neighbours.pair_distance_change_bound`); sort_spacing > 0 [m]: the fluid particles are
     put back in lattice order (:func:`sort_by_lattice_cell`) at each rebuild.
     """
     continuity_density = terms.continuity is not None
@@ -299,7 +300,8 @@ def advance(n_steps, dt, particles, n, fluid, eos, domain, lists, terms, guard, 
     sum_mean_u = 0.0
     for step in range(n_steps):
         _drift_predict(particles, n, dt, eos, domain, continuity_density)
-        if max_displacement(particles, n, domain) > 0.5 * skin:
+        if pair_distance_change_bound(particles, n, domain,
+                                      terms.solid_particles is not None) > skin:
             rebuilds += 1
             if sort_spacing > 0.0:
                 sort_by_lattice_cell(particles, n, domain, sort_spacing)

@@ -5,9 +5,9 @@ wall) closer than the list radius ``r_list = 3h + skin``; each fluid pair is lis
 that the pair loops evaluate it once and update both particles (see
 :func:`build_verlet_list`). Distances are recomputed each step
 from the current positions with the minimum-image convention, so particles may wrap across a
-periodic edge between rebuilds. The list is rebuilt when the largest displacement since the
-last build exceeds skin / 2: then no pair that was outside ``r_list`` can have come closer
-than 3h, and the list stays exact.
+periodic edge between rebuilds. The list is rebuilt once a pair's distance may have changed
+by the skin since the last build (:func:`pair_distance_change_bound`): until then no pair
+that was outside ``r_list`` can have come closer than 3h, and the list stays exact.
 
 Image codes: 0 the particle itself, 1 its mirror about the wall y = 0, 2 its mirror about the
 wall y = ly. Mirror images are the wall ghosts of the paper: they are never stored as
@@ -194,15 +194,37 @@ def full_pairs(n_fluid, lists):
 
 
 @njit(cache=True)
-def max_displacement(particles, n, domain):
-    """Largest displacement [m] of the first n particles since the last list build."""
+def pair_distance_change_bound(particles, n, domain, fixed_partners):
+    """Bound [m] on how far any pair's distance has changed since the last list build.
+
+    A pair's distance changes by at most |d_i - d_j|, d the displacements of the first n
+    particles (min-image), a fixed solid partner's (``fixed_partners``) being zero and a
+    wall image's the mirror (d_x, -d_y) of its particle's. Both 2 max |d| and the diagonal
+    of the bounding box of those displacements bound |d_i - d_j|; the smaller is returned.
+    The box does not grow with a common drift, so a shear flow moving along x rebuilds a
+    list of skin s when its displacements spread over s, not when its fastest particle has
+    moved s / 2.
+    """
     pos, pos_at_build = particles.position, particles.position_at_build
     largest2 = 0.0
+    x_low = y_low = math.inf
+    x_high = y_high = -math.inf
+    if fixed_partners:
+        x_low = x_high = y_low = y_high = 0.0
     for i in range(n):
         dx = min_image(pos[i, 0] - pos_at_build[i, 0], domain.lx, domain.periodic_x)
         dy = min_image(pos[i, 1] - pos_at_build[i, 1], domain.ly, domain.periodic_y)
         largest2 = max(largest2, dx * dx + dy * dy)
-    return math.sqrt(largest2)
+        x_low, x_high = min(x_low, dx), max(x_high, dx)
+        y_low, y_high = min(y_low, dy), max(y_high, dy)
+    if n == 0:
+        return 0.0
+    if domain.wall_bottom or domain.wall_top:
+        # the images' displacements (d_x, -d_y) join the box
+        y_high = max(y_high, -y_low)
+        y_low = -y_high
+    diagonal = math.sqrt((x_high - x_low) ** 2 + (y_high - y_low) ** 2)
+    return min(2.0 * math.sqrt(largest2), diagonal)
 
 
 def grid_shape(lx, ly, r_list):

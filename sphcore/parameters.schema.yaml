@@ -23,7 +23,7 @@ $defs:
       smoothing_length_ratio: {type: number, minimum: 0.8, maximum: 2.0, default: 1.1,
                                unit: "1", description: "smoothing length h / particle spacing dx"}
       skin_ratio: {type: number, minimum: 0, maximum: 1.0, default: 0.2, unit: "1",
-                   description: "Verlet-list skin / h; the lists are rebuilt after skin / 2 of motion"}
+                   description: "Verlet-list skin / h; the lists are rebuilt once a pair's distance may have changed by the skin"}
       sort_by_cell: {type: boolean, default: true, unit: "-",
                      description: "put the fluid particles back in lattice order at each list rebuild (memory locality)"}
       viscosity_softening: {type: number, exclusiveMinimum: 0, maximum: 1.0, default: 0.01,

@@ -78,3 +78,42 @@ def test_min_image_and_mirror():
     assert nb.image_y(0.1, nb.IMAGE_BOTTOM, 1.0) == -0.1
     assert nb.image_y(0.9, nb.IMAGE_TOP, 1.0) == pytest.approx(1.1)
     assert nb.image_y(0.3, nb.IMAGE_REAL, 1.0) == 0.3
+
+
+def _moved(displacements, fixed=False, walls=False):
+    from collections import namedtuple
+
+    n = displacements.shape[0]
+    at_build = np.full((n, 2), 0.5)
+    # the two fields of sphcore.state.Particles the bound reads
+    moved = namedtuple("Moved", "position position_at_build")
+    particles = moved(at_build + displacements, at_build)
+    domain = Domain(1.0, 1.0, True, not walls, walls, walls)
+    return nb.pair_distance_change_bound(particles, n, domain, fixed)
+
+
+def test_a_common_drift_does_not_count_towards_a_list_rebuild():
+    drift = np.tile([3e-3, 1e-3], (50, 1))
+    assert _moved(drift) == pytest.approx(0.0, abs=1e-15)
+    # a fixed solid partner sees the whole drift, once: |d - 0|, not 2 |d|
+    assert _moved(drift, fixed=True) == pytest.approx(np.hypot(3e-3, 1e-3))
+    # a wall image moves by (d_x, -d_y): its distance to its particle changes by 2 d_y
+    assert _moved(drift, walls=True) == pytest.approx(2e-3)
+
+
+def test_the_bound_covers_every_pair_with_solid_partners_and_wall_images():
+    rng = np.random.default_rng(4)
+    for walls, fixed in ((False, False), (True, False), (False, True)):
+        for spread in ((1e-3, 1e-3), (4e-3, 2e-4)):
+            d = rng.normal([2e-3, 0.0], spread, size=(40, 2))
+            partners = [d]
+            if walls:
+                partners.append(d * [1.0, -1.0])
+            if fixed:
+                partners.append(np.zeros((1, 2)))
+            others = np.vstack(partners)
+            largest = np.linalg.norm(d[:, None, :] - others[None, :, :], axis=2).max()
+            bound = _moved(d, fixed, walls)
+            assert largest <= bound * (1 + 1e-12)
+            # never above the old criterion's bound, twice the largest displacement
+            assert bound <= 2.0 * np.linalg.norm(d, axis=1).max() * (1 + 1e-12)

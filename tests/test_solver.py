@@ -78,9 +78,12 @@ def test_momentum_conserved_in_periodic_box(config):
     scene.velocity_scale = 3e-3
     # every pair term on (the variant of the direct-sum test below), the viscous term
     # explicit: the implicit step's Jacobi sweep scales each particle's correction by its own
-    # diagonal, which conserves momentum only as far as the solve converges (docs/method.md)
+    # diagonal, which conserves momentum only as far as the solve converges (docs/method.md);
+    # a thin skin, so that the particles' motion relative to each other (the random field
+    # decays into a common drift, which does not count) rebuilds the lists within the run
     solver = Solver(scene, _scheme(config, xsph=True, artificial_stress=True,
-                                   density="continuity", implicit_viscosity=False),
+                                   density="continuity", implicit_viscosity=False,
+                                   skin_ratio=0.05),
                     Control(stop="steps", steps=200, sample_interval=1e-3))
     p_start = scene.velocities.sum(axis=0)
     result = solver.run()
@@ -363,15 +366,24 @@ def test_summation_density_channel_matches_series(config):
     assert rec["l2_rel_error"][0] < 3e-3 and rec["l2_rel_error"][1] < 3e-3
 
 
-def test_verlet_list_run_equals_cell_list_every_step(config):
+@pytest.mark.parametrize("scene_name", ["channel", "cylinder_cell"])
+def test_verlet_list_run_equals_cell_list_every_step(config, scene_name):
     # skin 0 rebuilds the list from the cell list every step (the plain cell-list gather);
-    # the default skin reuses it for many steps. Same physics, so the same result to
-    # round-off (only the summation order of the neighbours differs); particles compared
-    # index by index, so not re-sorted (the sort's own test is below)
+    # the default skin reuses it for many steps, until a pair's distance may have changed
+    # by the skin (the flow's spread of displacements, with the walls' images or the solid
+    # particles). Same physics, so the same result to round-off (only the summation order
+    # of the neighbours differs); particles compared index by index, so not re-sorted
+    from porescale.geometry import cylinder_cell
+    from sphcore.porous import porous_cell
+
     results = {}
     for skin in (0.0, 0.2):
-        scene = scenes.poiseuille_channel(16, 1e-3, 0.02, 1e-6)
-        s = _scheme(config, skin_ratio=skin, sort_by_cell=False)
+        if scene_name == "channel":
+            scene = scenes.poiseuille_channel(16, 1e-3, 0.02, 1e-6)
+            s = _scheme(config, skin_ratio=skin, sort_by_cell=False)
+        else:
+            s = _scheme(config, skin_ratio=skin, sort_by_cell=False)
+            scene = porous_cell(cylinder_cell(0.5e-3), 16, 0.2, 1e-6, s.smoothing_length_ratio)
         results[skin] = Solver(scene, s, Control(stop="time", end_time=0.1,
                                                  sample_interval=0.01)).run()
     every, verlet = results[0.0], results[0.2]
