@@ -290,8 +290,9 @@ def advance(n_steps, dt, particles, n, fluid, eos, domain, lists, terms, guard, 
     Guard checks run every ``guard.check_every`` steps and after the last step, so a
     divergence is caught within check_every steps of its first sign. The lists are rebuilt
     once a pair's distance may have changed by the skin [m]
-    (:func:`sphcore.neighbours.pair_distance_change_bound`); sort_spacing > 0 [m]: the fluid particles are
-    put back in lattice order (:func:`sort_by_lattice_cell`) at each rebuild.
+    (:func:`sphcore.neighbours.pair_distance_change_bound`); sort_spacing > 0 [m]: the
+    fluid particles are put back in lattice order (:func:`sort_by_lattice_cell`) at each
+    rebuild.
     """
     continuity_density = terms.continuity is not None
     max_nbr = list_capacity(lists)

@@ -201,9 +201,10 @@ def pair_distance_change_bound(particles, n, domain, fixed_partners):
     particles (min-image), a fixed solid partner's (``fixed_partners``) being zero and a
     wall image's the mirror (d_x, -d_y) of its particle's. Both 2 max |d| and the diagonal
     of the bounding box of those displacements bound |d_i - d_j|; the smaller is returned.
-    The box does not grow with a common drift, so a shear flow moving along x rebuilds a
-    list of skin s when its displacements spread over s, not when its fastest particle has
-    moved s / 2.
+    Where the displacements span [0, D] (solid partners at rest, or fluid at rest beside a
+    wall) the box's diagonal is about D against 2 D, so a list of skin s is rebuilt once the
+    fastest particle has moved about s rather than s / 2. A common drift does not count only
+    where no partner is fixed, and with walls only along x.
     """
     pos, pos_at_build = particles.position, particles.position_at_build
     largest2 = 0.0

@@ -84,10 +84,13 @@ def _moved(displacements, fixed=False, walls=False):
     from collections import namedtuple
 
     n = displacements.shape[0]
+    # half the particles just below the periodic edge x = 1, so that a displacement
+    # along +x wraps them round to x near 0 (the bound reads min-image displacements)
     at_build = np.full((n, 2), 0.5)
+    at_build[::2, 0] = 1.0 - 1e-3
     # the two fields of sphcore.state.Particles the bound reads
     moved = namedtuple("Moved", "position position_at_build")
-    particles = moved(at_build + displacements, at_build)
+    particles = moved(np.mod(at_build + displacements, 1.0), at_build)
     domain = Domain(1.0, 1.0, True, not walls, walls, walls)
     return nb.pair_distance_change_bound(particles, n, domain, fixed)
 

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from porescale import validation
-from sphcore import scenes
+from sphcore import neighbours, scenes
 from sphcore.boundaries import ghost_velocity, lennard_jones
 from sphcore.neighbours import IMAGE_BOTTOM, IMAGE_TOP, image_y
 from sphcore.simulation import Control, SimulationDiverged, Solver, jit_warmup
@@ -364,6 +364,61 @@ def test_summation_density_channel_matches_series(config):
     rec, _, _ = validation.run_channel("poiseuille", 20, 1e-3, config["fluid"], sph, rc,
                                        {"body_force": 0.02}, output_times=(0.01, 0.1))
     assert rec["l2_rel_error"][0] < 3e-3 and rec["l2_rel_error"][1] < 3e-3
+
+
+def _pairs_within(pos, n_fluid, domain, radius):
+    """Every (i, j, image) closer than ``radius`` [m] that the lists must hold (numpy)."""
+    images = [(neighbours.IMAGE_REAL, pos[:, 1])]
+    if domain.wall_bottom:
+        images.append((neighbours.IMAGE_BOTTOM, -pos[:, 1]))
+    if domain.wall_top:
+        images.append((neighbours.IMAGE_TOP, 2.0 * domain.ly - pos[:, 1]))
+    pairs = set()
+    for image, y_partner in images:
+        dx = pos[:, None, 0] - pos[None, :, 0]
+        dy = pos[:, None, 1] - y_partner[None, :]
+        if domain.periodic_x:
+            dx -= domain.lx * np.floor(dx / domain.lx + 0.5)
+        if domain.periodic_y:
+            dy -= domain.ly * np.floor(dy / domain.ly + 0.5)
+        close = dx**2 + dy**2 < radius**2
+        if image == neighbours.IMAGE_REAL:
+            np.fill_diagonal(close, False)
+        i, j = np.nonzero(close)
+        keep = (i < n_fluid) | (j < n_fluid)       # solid-solid pairs are not listed
+        pairs |= {(a, b, image) for a, b in zip(i[keep].tolist(), j[keep].tolist())}
+    return pairs
+
+
+@pytest.mark.parametrize("scene_name", ["channel", "cylinder_cell"])
+def test_the_lists_hold_every_pair_within_the_kernel_support_at_every_step(config,
+                                                                          scene_name):
+    # step by step, the lists between rebuilds must hold every pair closer than 3 h (the
+    # kernel's support): in a sheared channel with wall images, and in a cell whose fluid
+    # drifts as a whole past its fixed solid particles (a drift that counts there); a thin
+    # skin, so that the lists are rebuilt every few steps
+    from porescale.geometry import cylinder_cell
+    from sphcore.porous import porous_cell
+
+    s = _scheme(config, skin_ratio=0.02, sort_by_cell=False)
+    if scene_name == "channel":
+        scene = scenes.poiseuille_channel(16, 1e-3, 0.02, 1e-6)
+        y = scene.positions[:, 1]
+        scene.velocities[:, 0] = 2.5e-4 * 4.0 * y * (1e-3 - y) / 1e-6   # a parabola
+    else:
+        scene = porous_cell(cylinder_cell(0.5e-3), 16, 0.2, 1e-6, s.smoothing_length_ratio)
+        scene.velocities[:, 0] = 2e-3
+    solver = Solver(scene, s, Control(stop="steps", steps=150, sample_interval=0.01))
+    solver._start()
+    radius = 3.0 * solver.smoothing_length
+    rebuilds = 0
+    for _ in range(150):
+        rebuilds += solver.advance(1).rebuilds
+        pos = solver.particles.position
+        missing = (_pairs_within(pos, scene.n_fluid, solver.domain, radius)
+                   - neighbours.full_pairs(scene.n_fluid, solver.lists))
+        assert not missing, sorted(missing)[:5]
+    assert 5 < rebuilds < 150
 
 
 @pytest.mark.parametrize("scene_name", ["channel", "cylinder_cell"])

@@ -98,8 +98,11 @@ rule stability_cell_sweep:
     input:
         script=workflow.source_path("../scripts/stability_cell.py"),
         jit=SPH_JIT,
-        fem="results/fem/cylinder/fem.json",
-        # the viscous check's cell is a point of the FEM's square-array sweep
+        # the sweeps compare with the cylinder cell's FEM; the viscous check's cell is a
+        # point of the FEM's square-array sweep
+        fem=lambda w: (
+            [] if w.parameter == "viscous_check" else ["results/fem/cylinder/fem.json"]
+        ),
         array_fem=lambda w: (
             ["results/fem/square_array.json"] if w.parameter == "viscous_check" else []
         ),
@@ -144,7 +147,7 @@ rule stability_cell_sweep:
             k: {**config["run_control"], **config["cells"]["sph"]["run_control"]}[k]
             for k in STEADY_KEYS
         },
-        code=sph_code("stability.py", "sweeps.py"),
+        code=sph_code("stability.py", "sweeps.py", "array_sweep.py", "geometry.py"),
     script:
         "../scripts/stability_cell.py"
 

@@ -17,5 +17,5 @@ if smk.wildcards.parameter == "viscous_check":
 else:
     record = cell_sweep(smk.wildcards.parameter, p.values, p.stability, p.seed,
                         regular_cell(p.geometry, "cylinder"), p.fluid, p.sph, p.body_force,
-                        io.read_json(smk.input.fem), log, steady=p.steady)
+                        io.read_json(smk.input.fem[0]), log, steady=p.steady)
 io.write_json(smk.output[0], {**record, "threads": threads})

@@ -10,10 +10,12 @@ from porescale.region import check_defaults, criteria_of_kind, stable_region
 smk = snakemake  # noqa: F821
 log = jobs.setup_logging(smk.log[0])
 p = smk.params
-study = scheme(p.config, p.config["study_scheme"])
-regions = {kind: stable_region(io.read_json(path)["entries"], criteria_of_kind(kind, study))
-           for kind, path in (("channel", smk.input.channel),
-                              ("porous", smk.input.cylinder))}
+# each kind's time-step factors from the scheme its scenes run (a channel's overrides apply)
+regions = {kind: stable_region(io.read_json(path)["entries"],
+                               criteria_of_kind(kind, scheme(p.config, p.config["study_scheme"],
+                                                             scene)))
+           for kind, scene, path in (("channel", "channel", smk.input.channel),
+                                     ("porous", "cell", smk.input.cylinder))}
 margin = p.config["stability"]["required_margin"]
 recorded = p.config["stability"]["measured_region"]
 config = dict(p.config)
