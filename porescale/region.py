@@ -15,7 +15,8 @@ from sphcore.porous import porous_cell
 from sphcore.simulation import Scheme
 
 from . import config as cfgmod
-from . import media
+from . import media, pore_space
+from .geometry import cylinder_for_solid_fraction
 from .stability import scene_numbers
 
 # the sweep that varies each number (with the automatic step, the sound-speed sweep keeps
@@ -107,14 +108,15 @@ def default_margins(numbers, region):
 ROUNDING = 1e-9
 
 
-def check_defaults(config, regions, required_margin):
-    """Every default scene (:func:`default_scenes`) against the region of its kind
+def check_defaults(config, regions, required_margin, array_peak_speeds=None):
+    """Every default scene (:func:`default_scenes`, with the square-array sweep's points
+    where ``array_peak_speeds`` is given) against the region of its kind
     (``regions``: {kind: {number: {"stable_up_to": ...}}}, :func:`scene_kind`): its kind,
     numbers, margins (stable_up_to / value), whether it is inside (every margin >= 1) and
     whether it meets ``required_margin``, which applies to the automatic time step and sound
     speed (a fixed step need only be inside)."""
     out = []
-    for label, scene, scheme, sample, automatic in default_scenes(config):
+    for label, scene, scheme, sample, automatic in default_scenes(config, array_peak_speeds):
         kind = scene_kind(scene)
         region = regions[kind]
         numbers = scene_numbers(scene, scheme, sample)
@@ -128,11 +130,16 @@ def check_defaults(config, regions, required_margin):
     return out
 
 
-def default_scenes(config):
+def default_scenes(config, array_peak_speeds=None):
     """Every scene the study runs with its default settings, as (label, scene, Scheme,
     sample_interval [s], automatic), automatic meaning the time step and sound speed are the
     solver's own choice: the validation channels with the study and the paper schemes, the
-    regular cells at each SPH resolution and the Berea medium at each body force.
+    regular cells at each SPH resolution, the points of the square-array sweep at each of
+    its default resolutions and the Berea medium at each body force.
+
+    ``array_peak_speeds`` ({solid fraction: peak speed [m/s]}, the Stokes FEM's, which set
+    those points' sound speed and CFL step as in the study) adds the sweep's points; a rung
+    the study refuses (narrowest gap below ``cells.sph.min_throat_spacings``) is left out.
 
     The random medium is not built here: the numbers of a porous cell depend on its size,
     resolution and body force only (:func:`sphcore.porous.porous_cell`), which it shares
@@ -166,6 +173,16 @@ def default_scenes(config):
             out.append((f"{name} cell {n}", porous_cell(
                 cell, n, cells["body_force"], nu, scheme.smoothing_length_ratio), scheme,
                 cell_sample, True))
+    sweep = cells["square_array_sph"]
+    for fraction in (sweep["solid_fractions"] if array_peak_speeds is not None else ()):
+        cell = cylinder_for_solid_fraction(fraction, cells["size"])
+        for n in sweep["resolutions"]:
+            throat = pore_space.throat_width(~media.lattice_raster(cell, n))
+            if throat < cells["sph"]["min_throat_spacings"]:
+                continue
+            out.append((f"square array c = {fraction:g} {n}", porous_cell(
+                cell, n, cells["body_force"], nu, scheme.smoothing_length_ratio,
+                velocity_scale=array_peak_speeds[fraction]), scheme, cell_sample, True))
     m = config["media"]
     b = m["berea"]
     berea, _ = media.berea_model(b["image"], b["voxel_size"], b["window_origin"],

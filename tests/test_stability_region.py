@@ -113,15 +113,23 @@ def test_every_default_scene_is_inside_the_measured_region_with_the_margin(confi
     """The automatic time step and sound speed of every default scene (channels, cells at
     every resolution, the media at every body force) sit inside the region of its kind the
     stability study measured, by stability.required_margin; the paper's fixed step at
-    least inside."""
+    least inside. The square-array sweep's points take the FEM's peak speed as velocity
+    scale, which the automatic sound speed and step follow: checked here over peak speeds
+    spread across two decades, as the study's sweep spans them."""
     measured = config["stability"]["measured_region"]
     regions = {kind: {k: {"stable_up_to": v} for k, v in numbers.items()}
                for kind, numbers in measured.items()}
     margin = config["stability"]["required_margin"]
-    checked = check_defaults(config, regions, margin)
+    fractions = config["cells"]["square_array_sph"]["solid_fractions"]
+    peak_speeds = {c: 1e-2 * 10.0 ** (-2.0 * c / max(fractions)) for c in fractions}
+    checked = check_defaults(config, regions, margin, peak_speeds)
     labels = [d["scene"] for d in checked]
     assert any("cylinder cell 128" in s for s in labels)
     assert any("media" in s and "0.8" in s for s in labels)
+    # every sweep point at every default rung, but the rung the study refuses (c = 0.6 at
+    # 32 across: its narrowest gap is below cells.sph.min_throat_spacings)
+    assert "square array c = 0.05 32" in labels and "square array c = 0.6 64" in labels
+    assert "square array c = 0.6 32" not in labels
     assert any(not d["automatic"] for d in checked)       # the paper's fixed step
     assert any("fourier" not in d["numbers"] for d in checked)   # implicit viscosity
     for d in checked:

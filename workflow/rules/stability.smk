@@ -220,6 +220,8 @@ rule stability_region:
         channel="results/stability/channel.json",
         cylinder="results/stability/cylinder.json",
         image=str((PROJECT_ROOT / MED["berea"]["image"]).resolve()),
+        # the square-array sweep's points take their velocity scale from this FEM
+        array_fem="results/fem/square_array.json",
     output:
         "results/stability/region.json",
     log:
@@ -249,7 +251,7 @@ rule stability_region:
                 "stability",
             )
         },
-        code=sph_code("stability.py", "region.py"),
+        code=sph_code("stability.py", "region.py", "geometry.py", "pore_space.py"),
     script:
         "../scripts/stability_region.py"
 

@@ -1,7 +1,7 @@
 """Snakemake job: the stable region measured by the sweeps, in dimensionless numbers, per
 scene kind (channel: the channel sweeps; porous: the cylinder-cell sweeps and the
-square-array viscous check), and where every default scene of the study sits inside the
-region of its kind."""
+square-array viscous check), and where every default scene of the study (the square-array
+sweep's points included) sits inside the region of its kind."""
 
 from porescale import io, jobs
 from porescale.config import scheme
@@ -22,7 +22,10 @@ config = dict(p.config)
 # the Berea image as the rule resolved it (the configured path is relative to the project)
 config["media"] = dict(config["media"], berea=dict(config["media"]["berea"],
                                                    image=smk.input.image))
-defaults = check_defaults(config, regions, margin)
+# the square-array sweep's points run with the Stokes FEM's peak speed as velocity scale
+peak_speeds = {row["solid_fraction"]: row["peak_speed"]
+               for row in io.read_json(smk.input.array_fem)["points"]}
+defaults = check_defaults(config, regions, margin, peak_speeds)
 for d in defaults:
     log.info("%s (%s): %s", d["scene"], d["kind"], ", ".join(
         f"{k} {v:.3g} (margin {d['margins'].get(k, float('nan')):.2f})"
