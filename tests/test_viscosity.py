@@ -15,6 +15,12 @@ def _channel_scheme(config, **sph):
     return deep_merge(scheme_config(config, config["study_scheme"], "channel"), sph)
 
 
+# the sound speed of density_variation 0.01 (the cells'), where the acoustic limit sets a
+# channel's step at 20 across and lies 2.5x above the explicit viscous one at 40 (the
+# study's channels allow 0.04, where the implicit bound sets dt from 40 across)
+CELLS_SOUND_SPEED = {"equation_of_state": {"density_variation": 0.01}}
+
+
 def _startup(config, sph, resolution=40, end_time=0.1):
     rc = dict(config["run_control"], stop="time", end_time=end_time)
     record, _, _ = validation.run_channel("poiseuille", resolution, WIDTH, config["fluid"], sph,
@@ -24,7 +30,8 @@ def _startup(config, sph, resolution=40, end_time=0.1):
 
 def test_a_scene_whose_step_another_limit_sets_runs_explicitly(config):
     # at 20 across the acoustic limit sets dt, so the implicit step would only cost more
-    record = _startup(config, _channel_scheme(config, implicit_viscosity={"enabled": True}),
+    record = _startup(config, _channel_scheme(config, implicit_viscosity={"enabled": True},
+                                              **CELLS_SOUND_SPEED),
                       resolution=20, end_time=0.01)
     assert not record["implicit_viscosity"]
     assert record["dt"] <= min(record["dt_limits"].values())
@@ -32,8 +39,9 @@ def test_a_scene_whose_step_another_limit_sets_runs_explicitly(config):
 
 def test_implicit_step_at_the_acoustic_limit_gives_the_explicit_start_up_flow(config):
     # at 40 across the explicit step is viscous-limited (1.12e-4 s); the implicit one runs at
-    # the acoustic limit (1.72e-4 s). Measured L2 errors against the series, both: 2.94e-4
-    # at 0.01 s, 5.45e-4 at 0.1 s (the spatial error); the time error is far below them
+    # its own bound viscous_implicit h^2 / nu (3.70e-4 s). Measured L2 errors against the
+    # series, both: 2.93e-4 at 0.01 s, 5.44e-4 at 0.1 s (the spatial error); the time error
+    # is far below them
     explicit = _startup(config, _channel_scheme(config, implicit_viscosity={"enabled": False}))
     implicit = _startup(config, _channel_scheme(config, implicit_viscosity={"enabled": True}))
     assert not explicit["implicit_viscosity"] and implicit["implicit_viscosity"]
@@ -88,7 +96,8 @@ def test_the_implicit_step_is_taken_only_where_it_pays_for_its_cost(config):
     steps = {}
     for ratio in (1.3, 3.0):
         scheme = Scheme.from_config(config["fluid"], _channel_scheme(
-            config, implicit_viscosity={"enabled": True, "min_step_ratio": ratio}))
+            config, implicit_viscosity={"enabled": True, "min_step_ratio": ratio},
+            **CELLS_SOUND_SPEED))
         steps[ratio], limits = choose_time_step(scene, scheme,
                                                 choose_sound_speed(scene, scheme), 0.01)
     assert limits["viscous"] < steps[1.3] <= limits["cfl"]
