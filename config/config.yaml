@@ -108,9 +108,9 @@ study_scheme: corrected          # a key of `schemes`
 # channel stability study): the terms a laminar channel between mirror walls does not need,
 # off and so compiled out (D15), and the channel kind's own sound speed.
 channel_overrides:
-  # the channel kind's compressibility edge is 0.288 (stability.measured_region): 0.04 keeps
-  # a margin of 7 and lets the implicit viscous bound set dt from 40 across; see D62
-  equation_of_state: {density_variation: 0.04}
+  # the channel kind's compressibility edge is 0.288 (stability.measured_region): 0.02 keeps
+  # a margin of 14 and lets the implicit viscous bound set dt from 40 across; see D62
+  equation_of_state: {density_variation: 0.02}
   sort_by_cell: false
   artificial_stress: {enabled: false}
   xsph: {enabled: false}

@@ -17,7 +17,7 @@ def _channel_scheme(config, **sph):
 
 # the sound speed of density_variation 0.01 (the cells'), where the acoustic limit sets a
 # channel's step at 20 across and lies 2.5x above the explicit viscous one at 40 (the
-# study's channels allow 0.04, where the implicit bound sets dt from 40 across)
+# study's channels allow 0.02, where the implicit bound sets dt from 40 across)
 CELLS_SOUND_SPEED = {"equation_of_state": {"density_variation": 0.01}}
 
 
