@@ -256,7 +256,7 @@ stability:
   # the cylinder cell and the square-array cell of cylinder.viscous_check); rule
   # stability_region records whether it still holds
   measured_region:
-    channel: {courant: 1.119, fourier: 0.2397, compressibility: 0.288}
+    channel: {courant: 1.431, fourier: 0.2397, compressibility: 0.288}
     porous: {courant: 1.621, fourier: 0.1277, compressibility: 0.0327}
   sweeps:                        # the values each channel sweep runs
     time_step_factor: [0.25, 0.5, 1.0, 1.6, 2.0, 2.5, 3.0]   # x the automatic dt [1], > 0

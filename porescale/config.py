@@ -333,8 +333,9 @@ def deep_merge(base, override):
 
 def scheme(config, name, scene="cell"):
     """The ``sph`` section with the override ``schemes[name]`` applied; in a channel
-    (``scene="channel"``) the study scheme also gets ``channel_overrides``, the terms a
-    channel does not need switched off. Other schemes (the paper's) run as they are."""
+    (``scene="channel"``) the study scheme also gets ``channel_overrides``: the terms a
+    channel does not need switched off, and the channels' own sound speed. Other schemes
+    (the paper's) run as they are."""
     if name not in config["schemes"]:
         raise ConfigError(f"scheme {name!r} is not allowed; allowed: "
                           f"{', '.join(config['schemes'])}")

@@ -31,7 +31,7 @@ properties:
   study_scheme: {type: string, default: corrected, unit: "-",
                  description: "name of the scheme (a key of schemes) every SPH job of the study uses"}
   channel_overrides: {$ref: "#/$defs/sph_overrides",
-                      description: "overrides of the study scheme in the straight channels (terms a laminar channel does not need, switched off)"}
+                      description: "overrides of the study scheme in the straight channels (terms a laminar channel does not need, switched off; the channels' own sound speed)"}
   validation:
     description: "channel validation: Poiseuille and Couette start-up flows against their series solutions"
     type: object
@@ -380,7 +380,7 @@ properties:
             type: object
             additionalProperties: false
             required: [courant, fourier, compressibility]
-            properties: {courant: {$ref: "#/$defs/positive", default: 1.119, unit: "1",
+            properties: {courant: {$ref: "#/$defs/positive", default: 1.431, unit: "1",
                         description: "Courant number (c_s + V) dt / h up to which the scheme was measured stable"},
               fourier: {$ref: "#/$defs/positive", default: 0.2397, unit: "1",
                         description: "Fourier number nu dt / h^2 up to which the explicit viscous step was measured stable"},

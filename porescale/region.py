@@ -130,6 +130,17 @@ def check_defaults(config, regions, required_margin, array_peak_speeds=None):
     return out
 
 
+def _peak_speed_at(peak_speeds, solid_fraction):
+    """The peak speed [m/s] of the FEM point at this solid fraction (matched as the sweep's
+    jobs match it, to a relative 1e-9); a fraction the FEM did not solve is refused."""
+    for fraction, speed in peak_speeds.items():
+        if math.isclose(fraction, solid_fraction, rel_tol=1e-9):
+            return speed
+    raise ValueError(f"cells.square_array_sph.solid_fractions: {solid_fraction:g} is not "
+                     f"allowed; allowed: the FEM sweep's solid fractions "
+                     f"({', '.join(f'{c:g}' for c in peak_speeds)})")
+
+
 def default_scenes(config, array_peak_speeds=None):
     """Every scene the study runs with its default settings, as (label, scene, Scheme,
     sample_interval [s], automatic), automatic meaning the time step and sound speed are the
@@ -182,7 +193,8 @@ def default_scenes(config, array_peak_speeds=None):
                 continue
             out.append((f"square array c = {fraction:g} {n}", porous_cell(
                 cell, n, cells["body_force"], nu, scheme.smoothing_length_ratio,
-                velocity_scale=array_peak_speeds[fraction]), scheme, cell_sample, True))
+                velocity_scale=_peak_speed_at(array_peak_speeds, fraction)), scheme,
+                cell_sample, True))
     m = config["media"]
     b = m["berea"]
     berea, _ = media.berea_model(b["image"], b["voxel_size"], b["window_origin"],

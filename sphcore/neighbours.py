@@ -203,8 +203,8 @@ def pair_distance_change_bound(particles, n, domain, fixed_partners):
     of the bounding box of those displacements bound |d_i - d_j|; the smaller is returned.
     Where the displacements span [0, D] (solid partners at rest, or fluid at rest beside a
     wall) the box's diagonal is about D against 2 D, so a list of skin s is rebuilt once the
-    fastest particle has moved about s rather than s / 2. A common drift does not count only
-    where no partner is fixed, and with walls only along x.
+    fastest particle has moved about s rather than s / 2. A common drift drops out only
+    where no partner is fixed and, with walls, only along x.
     """
     pos, pos_at_build = particles.position, particles.position_at_build
     largest2 = 0.0

@@ -90,6 +90,11 @@ def test_channel_overrides_apply_to_the_study_scheme_in_channels_only(config):
     cell = study_config.scheme(config, study)
     for term in ("artificial_stress", "xsph", "wall_repulsion", "transport_velocity"):
         assert channel[term]["enabled"] is False
+    # the channels' own sound speed; the cells keep the base one
+    assert (channel["equation_of_state"]["density_variation"]
+            == config["channel_overrides"]["equation_of_state"]["density_variation"])
+    assert (cell["equation_of_state"]["density_variation"]
+            == config["sph"]["equation_of_state"]["density_variation"])
     # the cells: the transport velocity, and no artificial stress (its drag does not vanish
     # with resolution)
     assert cell["transport_velocity"]["enabled"] and not cell["artificial_stress"]["enabled"]

@@ -8,7 +8,7 @@ from sphcore.boundaries import ghost_velocity, lennard_jones
 from sphcore.neighbours import IMAGE_BOTTOM, IMAGE_TOP, image_y
 from sphcore.simulation import Control, SimulationDiverged, Solver, jit_warmup
 from sphcore.steady import SteadyDetector, fit_relaxation
-from porescale.config import scheme as scheme_config
+from porescale.config import deep_merge, scheme as scheme_config
 from conftest import rates, study_scheme
 
 FLUID = {"density": 1000.0, "kinematic_viscosity": 1.0e-6}
@@ -219,10 +219,13 @@ def test_steady_poiseuille_coarse_bias_smaller_with_corrected_softening(config):
 def test_channel_scheme_without_the_unneeded_terms_gives_the_same_channel_flow(config):
     # the study scheme in a channel runs without artificial stress, XSPH, repulsion and
     # transport velocity (channel_overrides); with them the steady Poiseuille flow at 20
-    # across is the same to within 1% of its error (measured: 0.3926% with them, 0.3930% without)
+    # across is the same to within 1% of its error. Both at the channels' sound speed, so
+    # that only the switched-off terms differ
+    channel_sound_speed = {"equation_of_state": config["channel_overrides"]["equation_of_state"]}
     errors = {}
     for scene in ("cell", "channel"):
-        sph = scheme_config(config, config["study_scheme"], scene)
+        sph = deep_merge(scheme_config(config, config["study_scheme"], scene),
+                         channel_sound_speed)
         rec, _, _ = validation.run_channel("poiseuille", 20, 1e-3, config["fluid"], sph,
                                            config["run_control"], {"body_force": 0.02})
         errors[scene] = rec["l2_rel_error"][-1]

@@ -15,8 +15,9 @@ def _channel_scheme(config, **sph):
     return deep_merge(scheme_config(config, config["study_scheme"], "channel"), sph)
 
 
-# the sound speed of density_variation 0.01 (the cells'), where the acoustic limit sets a
-# channel's step at 20 across and lies 2.5x above the explicit viscous one at 40 (the
+# the sound speed of density_variation 0.01 (the cells'), where a channel's acoustic limit
+# at 20 across allows an implicit step only 1.28x the explicit one (below min_step_ratio, so
+# the step stays explicit) and at 40 across lies 2.5x above the explicit viscous limit (the
 # study's channels allow 0.02, where the implicit bound sets dt from 40 across)
 CELLS_SOUND_SPEED = {"equation_of_state": {"density_variation": 0.01}}
 
@@ -37,7 +38,7 @@ def test_a_scene_whose_step_another_limit_sets_runs_explicitly(config):
     assert record["dt"] <= min(record["dt_limits"].values())
 
 
-def test_implicit_step_at_the_acoustic_limit_gives_the_explicit_start_up_flow(config):
+def test_implicit_step_beyond_the_explicit_limit_gives_the_explicit_start_up_flow(config):
     # at 40 across the explicit step is viscous-limited (1.12e-4 s); the implicit one runs at
     # its own bound viscous_implicit h^2 / nu (3.70e-4 s). Measured L2 errors against the
     # series, both: 2.93e-4 at 0.01 s, 5.44e-4 at 0.1 s (the spatial error); the time error
@@ -73,7 +74,7 @@ def test_implicit_step_is_stable_where_the_explicit_one_diverges(config, sweeps)
 
 
 def test_the_implicit_step_keeps_its_own_fourier_bound(config):
-    # Couette at 80 across: acoustic limit 1.5e-4 s, explicit viscous 2.8e-5 s; the implicit
+    # Couette at 80 across: acoustic limit 3.4e-4 s, explicit viscous 2.8e-5 s; the implicit
     # step's bound viscous_implicit h^2 / nu (9.5e-5 s) sets dt
     from sphcore.scenes import couette_channel
     from sphcore.simulation import Scheme, choose_sound_speed, choose_time_step

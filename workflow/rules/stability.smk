@@ -251,7 +251,9 @@ rule stability_region:
                 "stability",
             )
         },
-        code=sph_code("stability.py", "region.py", "geometry.py", "pore_space.py"),
+        code=sph_code(
+            "stability.py", "region.py", "geometry.py", "pore_space.py", "media.py", "config.py"
+        ),
     script:
         "../scripts/stability_region.py"
 
