@@ -252,7 +252,12 @@ rule stability_region:
             )
         },
         code=sph_code(
-            "stability.py", "region.py", "geometry.py", "pore_space.py", "media.py", "config.py"
+            "stability.py",
+            "region.py",
+            "geometry.py",
+            "pore_space.py",
+            "media.py",
+            "config.py",
         ),
     script:
         "../scripts/stability_region.py"
