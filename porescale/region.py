@@ -108,15 +108,18 @@ def default_margins(numbers, region):
 ROUNDING = 1e-9
 
 
-def check_defaults(config, regions, required_margin, array_peak_speeds=None):
-    """Every default scene (:func:`default_scenes`, with the square-array sweep's points
-    where ``array_peak_speeds`` is given) against the region of its kind
+def check_defaults(config, regions, required_margin, array_peak_speeds=None, scenes=None):
+    """Every default scene (``scenes``, by default :func:`default_scenes` with the
+    square-array sweep's points where ``array_peak_speeds`` is given) against the region of
+    its kind
     (``regions``: {kind: {number: {"stable_up_to": ...}}}, :func:`scene_kind`): its kind,
     numbers, margins (stable_up_to / value), whether it is inside (every margin >= 1) and
     whether it meets ``required_margin``, which applies to the automatic time step and sound
     speed (a fixed step need only be inside)."""
     out = []
-    for label, scene, scheme, sample, automatic in default_scenes(config, array_peak_speeds):
+    if scenes is None:
+        scenes = default_scenes(config, array_peak_speeds)
+    for label, scene, scheme, sample, automatic in scenes:
         kind = scene_kind(scene)
         region = regions[kind]
         numbers = scene_numbers(scene, scheme, sample)

@@ -4,7 +4,8 @@ import math
 
 import pytest
 
-from porescale.region import check_defaults, criteria_of_kind, scene_kind, stable_region
+from porescale.region import (check_defaults, criteria_of_kind, default_scenes, scene_kind,
+                              stable_region)
 from porescale.stability import stability_numbers
 
 
@@ -100,10 +101,11 @@ def test_a_porous_scene_is_charged_and_checked_against_its_own_kind(config):
     wide = {"courant": {"stable_up_to": 10.0}, "fourier": {"stable_up_to": 10.0},
             "compressibility": {"stable_up_to": 10.0}}
     narrow = {k: {"stable_up_to": 1e-6} for k in wide}
+    scenes = default_scenes(config)
     for kinds, failing in ((("channel", "porous"), ()), (("porous",), ("channel",)),
                            (("channel",), ("porous",))):
         regions = {k: (wide if k in kinds else narrow) for k in ("channel", "porous")}
-        checked = check_defaults(config, regions, 1.5)
+        checked = check_defaults(config, regions, 1.5, scenes=scenes)
         assert {d["kind"] for d in checked} == {"channel", "porous"}
         for d in checked:
             assert d["margin_met"] == (d["kind"] not in failing), (d["scene"], kinds)
