@@ -8,6 +8,7 @@ A point is the cylinder of solid fraction c centred in the periodic cell of side
 
 import math
 
+from . import media, pore_space
 from .ladder import extrapolate
 
 # the keys of each entry of results/summary.json's cells.square_array_sph (SUMMARY.md),
@@ -30,6 +31,17 @@ def fem_point(fem_record, solid_fraction,
     raise ValueError(f"{parameter}: {solid_fraction:g} is not "
                      f"allowed; allowed: the FEM sweep's fem.square_array.solid_fractions "
                      f"({solved})")
+
+
+def narrowest_gap(cell, resolution, min_throat_spacings):
+    """(narrowest gap [lattice spacings] of the cell's fluid at this resolution, the reason
+    the study refuses the rung or None): a gap below ``min_throat_spacings``
+    (cells.sph.min_throat_spacings) is refused."""
+    throat = pore_space.throat_width(~media.lattice_raster(cell, resolution))
+    if throat >= min_throat_spacings:
+        return throat, None
+    return throat, (f"narrowest gap {throat:.2f} lattice spacings at {resolution} across, "
+                    f"below cells.sph.min_throat_spacings = {min_throat_spacings}")
 
 
 def refused_record(solid_fraction, resolution, cell, throat, reason):

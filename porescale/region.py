@@ -15,7 +15,8 @@ from sphcore.porous import porous_cell
 from sphcore.simulation import Scheme
 
 from . import config as cfgmod
-from . import media, pore_space
+from . import media
+from .array_sweep import fem_point, narrowest_gap
 from .geometry import cylinder_for_solid_fraction
 from .stability import scene_numbers
 
@@ -108,17 +109,17 @@ def default_margins(numbers, region):
 ROUNDING = 1e-9
 
 
-def check_defaults(config, regions, required_margin, array_peak_speeds=None, scenes=None):
+def check_defaults(config, regions, required_margin, array_fem=None, scenes=None):
     """Every default scene (``scenes``, by default :func:`default_scenes` with the
-    square-array sweep's points where ``array_peak_speeds`` is given) against the region of
-    its kind
+    square-array sweep's points where the FEM sweep record ``array_fem`` is given) against
+    the region of its kind
     (``regions``: {kind: {number: {"stable_up_to": ...}}}, :func:`scene_kind`): its kind,
     numbers, margins (stable_up_to / value), whether it is inside (every margin >= 1) and
     whether it meets ``required_margin``, which applies to the automatic time step and sound
     speed (a fixed step need only be inside)."""
     out = []
     if scenes is None:
-        scenes = default_scenes(config, array_peak_speeds)
+        scenes = default_scenes(config, array_fem)
     for label, scene, scheme, sample, automatic in scenes:
         kind = scene_kind(scene)
         region = regions[kind]
@@ -133,27 +134,17 @@ def check_defaults(config, regions, required_margin, array_peak_speeds=None, sce
     return out
 
 
-def _peak_speed_at(peak_speeds, solid_fraction):
-    """The peak speed [m/s] of the FEM point at this solid fraction (matched as the sweep's
-    jobs match it, to a relative 1e-9); a fraction the FEM did not solve is refused."""
-    for fraction, speed in peak_speeds.items():
-        if math.isclose(fraction, solid_fraction, rel_tol=1e-9):
-            return speed
-    raise ValueError(f"cells.square_array_sph.solid_fractions: {solid_fraction:g} is not "
-                     f"allowed; allowed: the FEM sweep's solid fractions "
-                     f"({', '.join(f'{c:g}' for c in peak_speeds)})")
-
-
-def default_scenes(config, array_peak_speeds=None):
+def default_scenes(config, array_fem=None):
     """Every scene the study runs with its default settings, as (label, scene, Scheme,
     sample_interval [s], automatic), automatic meaning the time step and sound speed are the
     solver's own choice: the validation channels with the study and the paper schemes, the
     regular cells at each SPH resolution, the points of the square-array sweep at each of
     its default resolutions and the Berea medium at each body force.
 
-    ``array_peak_speeds`` ({solid fraction: peak speed [m/s]}, the Stokes FEM's, which set
-    those points' sound speed and CFL step as in the study) adds the sweep's points; a rung
-    the study refuses (narrowest gap below ``cells.sph.min_throat_spacings``) is left out.
+    ``array_fem`` (the FEM sweep record, results/fem/square_array.json, whose Stokes peak
+    speed sets each point's sound speed and CFL step as in the study) adds the sweep's
+    points; a rung the study refuses (:func:`porescale.array_sweep.narrowest_gap`) is left
+    out.
 
     The random medium is not built here: the numbers of a porous cell depend on its size,
     resolution and body force only (:func:`sphcore.porous.porous_cell`), which it shares
@@ -188,16 +179,15 @@ def default_scenes(config, array_peak_speeds=None):
                 cell, n, cells["body_force"], nu, scheme.smoothing_length_ratio), scheme,
                 cell_sample, True))
     sweep = cells["square_array_sph"]
-    for fraction in (sweep["solid_fractions"] if array_peak_speeds is not None else ()):
+    for fraction in (sweep["solid_fractions"] if array_fem is not None else ()):
         cell = cylinder_for_solid_fraction(fraction, cells["size"])
+        peak_speed = fem_point(array_fem, fraction)["peak_speed"]
         for n in sweep["resolutions"]:
-            throat = pore_space.throat_width(~media.lattice_raster(cell, n))
-            if throat < cells["sph"]["min_throat_spacings"]:
+            if narrowest_gap(cell, n, cells["sph"]["min_throat_spacings"])[1]:
                 continue
             out.append((f"square array c = {fraction:g} {n}", porous_cell(
                 cell, n, cells["body_force"], nu, scheme.smoothing_length_ratio,
-                velocity_scale=_peak_speed_at(array_peak_speeds, fraction)), scheme,
-                cell_sample, True))
+                velocity_scale=peak_speed), scheme, cell_sample, True))
     m = config["media"]
     b = m["berea"]
     berea, _ = media.berea_model(b["image"], b["voxel_size"], b["window_origin"],

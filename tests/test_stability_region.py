@@ -123,8 +123,10 @@ def test_every_default_scene_is_inside_the_measured_region_with_the_margin(confi
                for kind, numbers in measured.items()}
     margin = config["stability"]["required_margin"]
     fractions = config["cells"]["square_array_sph"]["solid_fractions"]
-    peak_speeds = {c: 1e-2 * 10.0 ** (-2.0 * c / max(fractions)) for c in fractions}
-    checked = check_defaults(config, regions, margin, peak_speeds)
+    array_fem = {"points": [{"solid_fraction": c,
+                             "peak_speed": 1e-2 * 10.0 ** (-2.0 * c / max(fractions))}
+                            for c in fractions]}
+    checked = check_defaults(config, regions, margin, array_fem)
     labels = [d["scene"] for d in checked]
     assert any("cylinder cell 128" in s for s in labels)
     assert any("media" in s and "0.8" in s for s in labels)

@@ -201,7 +201,7 @@ rule sph_array:
         averaging=job_params.averaging(CELL_SPH),
         profile_snapshots=CELL_SPH["profile_snapshots"],
         min_throat_spacings=CELL_SPH["min_throat_spacings"],
-        code=sph_code("averaging.py", "array_sweep.py", "media.py"),
+        code=sph_code("averaging.py", "array_sweep.py", "media.py", "pore_space.py"),
     script:
         "../scripts/sph_array.py"
 

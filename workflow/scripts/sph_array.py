@@ -3,7 +3,7 @@ state and averaged; a rung whose narrowest gap is too narrow is recorded as refu
 
 import sys
 
-from porescale import array_sweep, io, jobs, media, pore_space
+from porescale import array_sweep, io, jobs
 from porescale.averaging import run_cell
 from porescale.geometry import cylinder_for_solid_fraction
 from sphcore.simulation import NotSteady, SimulationDiverged
@@ -14,10 +14,8 @@ threads = jobs.set_threads(smk.threads)
 p = smk.params
 fraction, resolution = float(smk.wildcards.fraction), int(smk.wildcards.resolution)
 cell = cylinder_for_solid_fraction(fraction, p.cell_size)
-throat = pore_space.throat_width(~media.lattice_raster(cell, resolution))
-if throat < p.min_throat_spacings:
-    reason = (f"narrowest gap {throat:.2f} lattice spacings at {resolution} across, below "
-              f"cells.sph.min_throat_spacings = {p.min_throat_spacings}")
+throat, reason = array_sweep.narrowest_gap(cell, resolution, p.min_throat_spacings)
+if reason:
     log.warning("%s: refused: %s", cell.name, reason)
     io.write_json(smk.output.record, array_sweep.refused_record(fraction, resolution, cell,
                                                                 throat, reason))

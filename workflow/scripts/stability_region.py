@@ -23,9 +23,7 @@ config = dict(p.config)
 config["media"] = dict(config["media"], berea=dict(config["media"]["berea"],
                                                    image=smk.input.image))
 # the square-array sweep's points run with the Stokes FEM's peak speed as velocity scale
-peak_speeds = {row["solid_fraction"]: row["peak_speed"]
-               for row in io.read_json(smk.input.array_fem)["points"]}
-defaults = check_defaults(config, regions, margin, peak_speeds)
+defaults = check_defaults(config, regions, margin, io.read_json(smk.input.array_fem))
 for d in defaults:
     log.info("%s (%s): %s", d["scene"], d["kind"], ", ".join(
         f"{k} {v:.3g} (margin {d['margins'].get(k, float('nan')):.2f})"
