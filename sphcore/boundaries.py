@@ -19,6 +19,7 @@ import numpy as np
 from numba import njit, prange
 
 from .eos import density_from_pressure
+from .jitcache import compiled_only
 from .kernel import PAIR_LOOP_FASTMATH, norm_2d, w_dw_quintic
 from .neighbours import IMAGE_BOTTOM, IMAGE_TOP, min_image
 from .terms import store_pressure_terms
@@ -75,7 +76,7 @@ def surface_distances(points, distance, spacing):
     return out
 
 
-@njit(cache=True, parallel=True, fastmath=True)
+@compiled_only(parallel=True, fastmath=True)
 def _fluid_distances(position, side_count, surface):
     out = surface.fluid_distance
     for f in prange(side_count.shape[0]):
@@ -209,7 +210,7 @@ def quadratic_no_slip(sums, depth, linear_u, linear_v, min_spread):
     return linear_u + du, linear_v + dv
 
 
-@njit(cache=True, parallel=True, fastmath=PAIR_LOOP_FASTMATH)
+@compiled_only(parallel=True, fastmath=PAIR_LOOP_FASTMATH)
 def solid_boundary_values(particles, n_fluid, fluid, eos, domain, lists, surface):
     """Boundary values of the fixed solid particles n_fluid.. in the predicted state.
 

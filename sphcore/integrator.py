@@ -26,6 +26,7 @@ import numpy as np
 from numba import njit, prange
 
 from .boundaries import fluid_surface_distances, solid_boundary_values
+from .jitcache import compiled_only
 from .neighbours import bin_particles, build_verlet_list, pair_distance_change_bound
 from .rates import equation_of_state, fluid_rates, summation_density
 from .terms import store_pressure_terms
@@ -51,7 +52,7 @@ class Chunk(NamedTuple):
     mean_u: float                    # time average over the chunk of the mean u_x [m/s]
 
 
-@njit(cache=True, parallel=True)
+@compiled_only(parallel=True)
 def _drift_predict(particles, n, dt, eos, domain, continuity_density):
     """Drift positions, predict velocity (and, with the continuity density, density and
     pressure; summation density is computed from the new positions instead)."""
@@ -79,7 +80,7 @@ def _drift_predict(particles, n, dt, eos, domain, continuity_density):
         drho_old[i] = drho[i]
 
 
-@njit(cache=True, parallel=True)
+@compiled_only(parallel=True)
 def _correct(particles, n, dt, continuity_density):
     """Trapezoidal update of velocity and (continuity) density; with summation density the
     density is the one of the new positions. Returns the sum of u_x [m/s]."""
@@ -98,7 +99,7 @@ def _correct(particles, n, dt, continuity_density):
     return total_u
 
 
-@njit(cache=True)
+@compiled_only()
 def guard_check(particles, n, rest_density, guard, domain):
     """Return (status, largest |rho/rho0 - 1|, offending particle) for the first n particles.
 
@@ -135,7 +136,7 @@ def guard_check(particles, n, rest_density, guard, domain):
     return status, largest, culprit
 
 
-@njit(cache=True)
+@compiled_only()
 def lattice_order(position, n, domain, spacing):
     """Permutation that puts the first n particles in x-major order of the lattice cells of
     side ``spacing`` [m] they sit in (cells shifted by dx / 4 so that points on or half-way
@@ -176,7 +177,7 @@ def sort_by_lattice_cell(particles, n, domain, spacing):
         _permute_scalars(a, perm)
 
 
-@njit(cache=True)
+@compiled_only()
 def _permute_rows(table, perm):
     """table[:n] = table[perm] row by row, n = len(perm) (loops: see copy_vectors)."""
     moved = np.empty((perm.shape[0], table.shape[1]))
@@ -188,7 +189,7 @@ def _permute_rows(table, perm):
             table[i, c] = moved[i, c]
 
 
-@njit(cache=True)
+@compiled_only()
 def _permute_scalars(values, perm):
     """values[:n] = values[perm], n = len(perm)."""
     moved = np.empty(perm.shape[0])
@@ -205,7 +206,7 @@ def list_capacity(lists):
     return min(lists.pairs.shape[1], lists.side.shape[1])
 
 
-@njit(cache=True)
+@compiled_only()
 def copy_vectors(source, target):
     """target[i] = source[i] for (N, 2) arrays (a loop: a slice assignment would compile
     Numba's shape-error formatting, seconds of JIT for nothing)."""
@@ -214,7 +215,7 @@ def copy_vectors(source, target):
         target[i, 1] = source[i, 1]
 
 
-@njit(cache=True)
+@compiled_only()
 def copy_scalars(source, target):
     """target[i] = source[i] for (N,) arrays (see :func:`copy_vectors`)."""
     for i in range(source.shape[0]):
@@ -232,7 +233,7 @@ def rebuild_neighbours(particles, n_fluid, domain, lists):
     return largest
 
 
-@njit(cache=True)
+@compiled_only()
 def _solid_values(particles, n, fluid, eos, domain, lists, solid_particles, surface):
     """Boundary values of the solid particles; compiled out of a scene without any."""
     if solid_particles is not None:
@@ -240,7 +241,7 @@ def _solid_values(particles, n, fluid, eos, domain, lists, solid_particles, surf
         solid_boundary_values(particles, n, fluid, eos, domain, lists, surface)
 
 
-@njit(cache=True)
+@compiled_only()
 def _implicit_viscosity(total_u, particles, n, fluid, domain, lists, terms):
     """The implicit viscous correction of the step's velocity (sphcore.viscosity), and the
     new sum of u_x [m/s]; total_u when the run takes the explicit step (not active)."""
@@ -251,7 +252,7 @@ def _implicit_viscosity(total_u, particles, n, fluid, domain, lists, terms):
                                        terms.solid_particles, terms.surface_no_slip)
 
 
-@njit(cache=True)
+@compiled_only()
 def evaluate_rates(particles, n, fluid, eos, domain, lists, terms):
     """The rates of the n fluid particles at the predicted state, after the summation
     density (if the scheme uses it) and the solid particles' boundary values."""

@@ -1,4 +1,5 @@
-"""Numba's on-disk cache made safe for processes that compile at the same time.
+"""Numba's on-disk cache made safe for processes that compile at the same time, and the
+decorator of the compiled-only functions (:func:`compiled_only`).
 
 Numba saves a new cache entry by reading the function's index file, picking the first free
 data-file number and writing index and data (numba/numba#4807, #10128: open). Two processes
@@ -14,12 +15,23 @@ import functools
 import os
 import warnings
 
+from numba import njit
 from numba.core import caching
 
 try:
     import fcntl
 except ImportError:  # no flock (Windows): processes must not compile side by side there
     fcntl = None
+
+
+def compiled_only(**options):
+    """``njit(cache=True, **options)`` for a function that only other compiled functions
+    call: Numba then builds no Python or C entry for it, whose unboxing of the state
+    containers (every array of Particles, NeighbourLists, Terms as separate values) was a
+    quarter of the generated code and the matching share of the cold compile
+    (docs/decisions.md, D63). Calling such a function from Python crashes the
+    interpreter: Python code calls the entry points (``integrator.advance``, ...)."""
+    return njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True, **options)
 
 
 @contextlib.contextmanager

@@ -18,6 +18,7 @@ from typing import NamedTuple
 from numba import get_thread_id, njit, prange
 
 from .boundaries import ghost_velocity, lennard_jones
+from .jitcache import compiled_only
 from .kernel import PAIR_LOOP_FASTMATH, norm_2d, pair_kernel, w_dw_quintic
 from .neighbours import image_y, min_image
 from .state import SCATTER_COLUMNS
@@ -25,11 +26,13 @@ from .terms import (artificial_stress, continuity_rate, morris_viscosity, pair_a
                     pressure_coefficient, store_pressure_terms, transport_velocity_weight,
                     xsph_weight)
 
-@njit(cache=True, parallel=True)
+# serial: it runs once, at start-up (the steps update the pressure terms in their passes),
+# and a parallel function costs about a second of cold compile per variant
+@compiled_only()
 def equation_of_state(density, pressure_table, n, eos):
     """Fill pressure_table[i] = :func:`sphcore.terms.pressure_terms` of the first n
     particles' densities [kg/m^3]."""
-    for i in prange(n):
+    for i in range(n):
         store_pressure_terms(pressure_table, i, density[i], eos)
 
 
@@ -51,9 +54,11 @@ class Particle(NamedTuple):
 
 @njit(cache=True, inline="always")
 def particle(particles, i):
-    """:class:`Particle` i of the predicted state."""
+    """:class:`Particle` i of the predicted state. The index is made int64: a parallel
+    loop's index is unsigned inside its worker function and signed where Numba first types
+    the loop, and each type would compile the pair sums once more."""
     pos, vel, prs = particles.position, particles.velocity_predicted, particles.pressure_terms
-    return Particle(i, pos[i, 0], pos[i, 1], vel[i, 0], vel[i, 1], particles.density_predicted[i],
+    return Particle(int(i), pos[i, 0], pos[i, 1], vel[i, 0], vel[i, 1], particles.density_predicted[i],
                     prs[i, 1], prs[i, 2], prs[i, 0] > 0.0, prs[i, 3], prs[i, 4])
 
 
@@ -76,7 +81,7 @@ def pair_momentum(me, particles, j, dx, dy, uij, vij, fluid, stress):
     return fx, fy, w, gx, gy, r, inv_r, visc
 
 
-@njit(cache=True, fastmath=PAIR_LOOP_FASTMATH)
+@compiled_only(fastmath=PAIR_LOOP_FASTMATH)
 def _fluid_pair_sums(particles, me, thread, scratch, fluid, domain, lists, continuity,
                      stress, xsph_eps, transport_coef, implicit):
     """Sums (ax, ay, drho, drift x, drift y) of i over its fluid pairs j > i; j's shares go
@@ -123,7 +128,7 @@ def _fluid_pair_sums(particles, me, thread, scratch, fluid, domain, lists, conti
     return ax, ay, rate, sx, sy
 
 
-@njit(cache=True, fastmath=PAIR_LOOP_FASTMATH)
+@compiled_only(fastmath=PAIR_LOOP_FASTMATH)
 def _side_pair_sums(particles, me, fluid, domain, lists, continuity, stress, xsph_eps,
                     repulsion, transport_coef, mirror_walls, implicit):
     """Sums (ax, ay, drho, drift x, drift y) of i over its side list: solid
@@ -271,7 +276,7 @@ def _kernel_sum(particles, i, thread, inv_h, norm, domain, lists, mirror_walls, 
     return total
 
 
-@njit(cache=True, parallel=True, fastmath=True)
+@compiled_only(parallel=True, fastmath=True)
 def summation_density(particles, fluid, eos, domain, lists, mirror_walls):
     """density_predicted_i = sum_j m W_ij [kg/m^3] over all neighbours (fluid, solid and
     wall images) and the particle itself, for the fluid particles, and their pressure terms.

@@ -31,6 +31,7 @@ import numpy as np
 from numba import get_thread_id, njit, prange
 
 from .boundaries import extrapolation_ratio
+from .jitcache import compiled_only
 from .kernel import PAIR_LOOP_FASTMATH, norm_2d, w_dw_quintic
 from .neighbours import min_image
 
@@ -72,7 +73,7 @@ def allocate(active, sweeps, dt, n_fluid, n_solid, width):
         solid_weight=np.zeros((n_solid, width)), solid_correction=np.zeros((n_solid, 2)))
 
 
-@njit(cache=True, fastmath=PAIR_LOOP_FASTMATH)
+@compiled_only(fastmath=PAIR_LOOP_FASTMATH)
 def _solid_weights(particles, n_fluid, fluid, domain, lists, implicit, surface):
     """Fill implicit.solid_weight[w - n_fluid, k] = -r_w W_wf / sum_f W_wf for each fluid
     neighbour f = lists.pairs[w, k] of each solid particle w: the no-slip's linear map from
@@ -108,7 +109,7 @@ def _solid_weights(particles, n_fluid, fluid, domain, lists, implicit, surface):
             weight[row, k] *= scale
 
 
-@njit(cache=True)
+@compiled_only()
 def _solid_corrections(n_fluid, n_solid, lists, implicit, current):
     """e_w [m/s] of each solid particle from the fluid iterate ``current``."""
     weight, out = implicit.solid_weight, implicit.solid_correction
@@ -124,7 +125,7 @@ def _solid_corrections(n_fluid, n_solid, lists, implicit, current):
         out[row, 1] = ey
 
 
-@njit(cache=True, parallel=True, fastmath=PAIR_LOOP_FASTMATH)
+@compiled_only(parallel=True, fastmath=PAIR_LOOP_FASTMATH)
 def _sweep(lists, implicit, current, following, first):
     """One Jacobi sweep: ``following`` from ``current`` (both (n_fluid, 2) [m/s]); the
     ``first`` sweep of a step also sums the diagonal D_i of the step's coefficients. A
@@ -186,7 +187,7 @@ def _sweep(lists, implicit, current, following, first):
 
 # the two streaming passes are serial: O(n) and cheap beside a sweep, and each parallel
 # function would add seconds of JIT
-@njit(cache=True)
+@compiled_only()
 def _right_side(particles, n, implicit):
     vel, pred, rhs, e = (particles.velocity, particles.velocity_predicted, implicit.right_side,
                          implicit.correction)
@@ -196,7 +197,7 @@ def _right_side(particles, n, implicit):
             e[i, c] = rhs[i, c]
 
 
-@njit(cache=True)
+@compiled_only()
 def _apply(particles, n, implicit, correction):
     """v^{n+1} = v* + e, and the step's acceleration made the one at v^{n+1}: a += L e,
     with L e = (e - r) / (dt/2) from the implicit equation. Without it the next step's
@@ -215,7 +216,7 @@ def _apply(particles, n, implicit, correction):
     return total_u
 
 
-@njit(cache=True)
+@compiled_only()
 def implicit_viscous_correction(particles, n, fluid, domain, lists, implicit, solids,
                                 surface):
     """Replace the n fluid particles' explicit trapezoidal velocity by the implicit one
