@@ -1,8 +1,11 @@
-"""Numba's cache is locked for processes that compile side by side (sphcore.jitcache)."""
+"""Numba's cache is locked for processes that compile side by side, and the compiled-only
+functions are reached from compiled code only (sphcore.jitcache)."""
 
+import ast
 import threading
-import warnings
 import time
+import warnings
+from pathlib import Path
 
 import pytest
 from numba.core import caching
@@ -86,3 +89,66 @@ def test_a_filesystem_without_flock_warns_once_and_runs_unlocked(tmp_path, monke
         warnings.simplefilter("error")             # no second warning for this directory
         with jitcache.index_lock(tmp_path / "g.nbi"):
             pass
+
+
+def _compiled_only_names():
+    """Names of the sphcore functions built by jitcache.compiled_only (no Python entry)."""
+    from sphcore import boundaries, integrator, neighbours, rates, viscosity
+    names = set()
+    for module in (boundaries, integrator, neighbours, rates, viscosity):
+        for name, value in vars(module).items():
+            options = getattr(value, "targetoptions", {})
+            if options.get("no_cpython_wrapper") and value.__module__ == module.__name__:
+                names.add(name)
+    return names
+
+
+def _sphcore_bindings(tree):
+    """(modules, functions): the names a file binds to sphcore modules and to functions
+    imported from them."""
+    modules, functions = set(), set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom) and (node.module or "").startswith("sphcore"):
+            for alias in node.names:
+                bound = alias.asname or alias.name
+                (modules if node.module == "sphcore" else functions).add(bound)
+        elif isinstance(node, ast.Import):
+            modules.update(a.asname or a.name for a in node.names
+                           if a.name.startswith("sphcore"))
+    return modules, functions
+
+
+def test_no_python_code_calls_a_compiled_only_function():
+    # such a call would crash the interpreter; only compiled sphcore code may make it
+    names = _compiled_only_names()
+    assert {"evaluate_rates", "summation_density", "_fluid_pair_sums"} <= names
+    root = Path(__file__).resolve().parents[1]
+    python_level = [root / "sphcore" / f"{m}.py" for m in ("simulation", "porous", "scenes")]
+    for folder in ("porescale", "femref", "workflow/scripts", "tests"):
+        python_level += sorted((root / folder).rglob("*.py"))
+    for path in python_level:
+        tree = ast.parse(path.read_text())
+        modules, functions = _sphcore_bindings(tree)
+        if path.parent.name == "sphcore":
+            modules |= {"integrator", "rates", "boundaries", "viscosity", "neighbours"}
+        for node in ast.walk(tree):
+            if not isinstance(node, ast.Call):
+                continue
+            func = node.func
+            if isinstance(func, ast.Attribute) and isinstance(func.value, ast.Name):
+                called = func.attr if func.value.id in modules else None
+            else:
+                called = func.id if isinstance(func, ast.Name) and func.id in functions else None
+            assert called not in names, f"{path.name}:{node.lineno} calls {called}"
+
+
+def test_the_pair_sums_compile_once_per_variant_with_a_signed_index():
+    # a parallel loop's index is unsigned in its worker and signed where Numba first types
+    # the loop: without the cast in rates.particle the pair sums compile twice per variant
+    from sphcore import rates
+    from sphcore.simulation import jit_warmup
+
+    jit_warmup(scenes=("cell",))
+    for pair_sums in (rates._fluid_pair_sums, rates._side_pair_sums):
+        cached = [str(key[0]) for key in pair_sums._cache._cache_file._load_index()]
+        assert cached and not any("Particle(uint64" in signature for signature in cached)
