@@ -7,7 +7,8 @@ Modules:
   rates       the pair passes that assemble the terms (rates, summation density)
   boundaries  mirror walls, wall repulsion, no-slip boundary values of solid particles
   neighbours  cell-linked list and Verlet lists with periodic and mirror images
-  jitcache    Numba's on-disk cache, locked for processes that compile side by side
+  jitcache    Numba's on-disk cache, locked for processes that compile side by side, and
+              the decorator of the functions only compiled code calls
   state       the named containers of particles, lists, domain and parameters
   integrator  time stepping and the divergence guard, in Numba
   timestep    sound speed and time-step criteria
