@@ -59,8 +59,9 @@ def particle(particles, i):
     loop's index is unsigned inside its worker function and signed where Numba first types
     the loop, and each type would compile the pair sums once more."""
     pos, vel, prs = particles.position, particles.velocity_predicted, particles.pressure_terms
-    return Particle(np.int64(i), pos[i, 0], pos[i, 1], vel[i, 0], vel[i, 1], particles.density_predicted[i],
-                    prs[i, 1], prs[i, 2], prs[i, 0] > 0.0, prs[i, 3], prs[i, 4])
+    return Particle(np.int64(i), pos[i, 0], pos[i, 1], vel[i, 0], vel[i, 1],
+                    particles.density_predicted[i], prs[i, 1], prs[i, 2], prs[i, 0] > 0.0,
+                    prs[i, 3], prs[i, 4])
 
 
 @njit(cache=True, inline="always")
