@@ -26,11 +26,11 @@ except ImportError:  # no flock (Windows): processes must not compile side by si
 
 def compiled_only(**options):
     """``njit(cache=True, **options)`` for a function that only other compiled functions
-    call: Numba then builds no Python or C entry for it, whose unboxing of the state
-    containers (every array of Particles, NeighbourLists, Terms as separate values) was a
-    quarter of the generated code and the matching share of the cold compile
-    (docs/decisions.md, D63). Calling such a function from Python crashes the
-    interpreter: Python code calls the entry points (``integrator.advance``, ...)."""
+    call: Numba then builds no Python or C entry for it. Such an entry would unbox every
+    array of the state containers (Particles, NeighbourLists, Terms) as a separate value,
+    a large share of the generated code and of the cold compile (docs/decisions.md, D63).
+    Calling such a function from Python crashes the interpreter: Python code calls the
+    entry points (``integrator.advance``, ...)."""
     return njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True, **options)
 
 

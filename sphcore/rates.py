@@ -28,7 +28,7 @@ from .terms import (artificial_stress, continuity_rate, morris_viscosity, pair_a
                     xsph_weight)
 
 # serial: it runs once, at start-up (the steps update the pressure terms in their passes),
-# and a parallel function costs about a second of cold compile per variant
+# and a parallel loop costs over a second of cold compile per variant (D63)
 @compiled_only()
 def equation_of_state(density, pressure_table, n, eos):
     """Fill pressure_table[i] = :func:`sphcore.terms.pressure_terms` of the first n

@@ -2,6 +2,8 @@
 functions are reached from compiled code only (sphcore.jitcache)."""
 
 import ast
+import importlib
+import pkgutil
 import threading
 import time
 import warnings
@@ -10,7 +12,7 @@ from pathlib import Path
 import pytest
 from numba.core import caching
 
-import sphcore  # noqa: F401  (installs the lock)
+import sphcore  # (importing it installs the lock)
 from sphcore import jitcache
 
 
@@ -92,63 +94,86 @@ def test_a_filesystem_without_flock_warns_once_and_runs_unlocked(tmp_path, monke
 
 
 def _compiled_only_names():
-    """Names of the sphcore functions built by jitcache.compiled_only (no Python entry)."""
-    from sphcore import boundaries, integrator, neighbours, rates, viscosity
-    names = set()
-    for module in (boundaries, integrator, neighbours, rates, viscosity):
-        for name, value in vars(module).items():
-            options = getattr(value, "targetoptions", {})
-            if options.get("no_cpython_wrapper") and value.__module__ == module.__name__:
-                names.add(name)
+    """{module name: names of its functions built by jitcache.compiled_only} over sphcore."""
+    names = {}
+    for info in pkgutil.iter_modules(sphcore.__path__):
+        module = importlib.import_module(f"sphcore.{info.name}")
+        names[info.name] = {name for name, value in vars(module).items()
+                            if getattr(value, "targetoptions", {}).get("no_cpython_wrapper")
+                            and getattr(value, "__module__", None) == module.__name__}
     return names
 
 
-def _sphcore_bindings(tree):
-    """(modules, functions): the names a file binds to sphcore modules and to functions
-    imported from them."""
-    modules, functions = set(), set()
+def _imported_module(node, path):
+    """The absolute module an ``ImportFrom`` node of ``path`` imports from."""
+    if not node.level:
+        return node.module or ""
+    return "sphcore" + (f".{node.module}" if node.module else "")
+
+
+def _python_level_calls(path, sphcore_modules):
+    """(line, dotted callee) of every call made outside compiled function bodies, with names
+    bound by imports resolved to the sphcore module or function they stand for."""
+    tree = ast.parse(path.read_text())
+    bound = {}                          # local name -> "sphcore.<module>[.<function>]"
+    if path.parent.name == "sphcore":
+        bound.update({name: f"sphcore.{path.stem}.{name}"
+                      for name in sphcore_modules.get(path.stem, ())})
     for node in ast.walk(tree):
-        if isinstance(node, ast.ImportFrom) and (node.module or "").startswith("sphcore"):
-            for alias in node.names:
-                bound = alias.asname or alias.name
-                (modules if node.module == "sphcore" else functions).add(bound)
+        if isinstance(node, ast.ImportFrom):
+            module = _imported_module(node, path)
+            if module.split(".")[0] == "sphcore":
+                for alias in node.names:
+                    bound[alias.asname or alias.name] = f"{module}.{alias.name}"
         elif isinstance(node, ast.Import):
-            modules.update(a.asname or a.name for a in node.names
-                           if a.name.startswith("sphcore"))
-    return modules, functions
+            for alias in node.names:
+                if alias.name.split(".")[0] == "sphcore":
+                    bound[alias.asname or alias.name.split(".")[0]] = (
+                        alias.name if alias.asname else "sphcore")
+    calls = []
+
+    def visit(node):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)) and any(
+                "njit" in ast.unparse(d) or "compiled_only" in ast.unparse(d)
+                for d in node.decorator_list):
+            return                      # a compiled body may call compiled-only functions
+        if isinstance(node, ast.Call):
+            head, *rest = ast.unparse(node.func).split("(")[0].split(".")
+            if head in bound:
+                calls.append((node.lineno, ".".join([bound[head], *rest])))
+        for child in ast.iter_child_nodes(node):
+            visit(child)
+
+    visit(tree)
+    return calls
 
 
 def test_no_python_code_calls_a_compiled_only_function():
     # such a call would crash the interpreter; only compiled sphcore code may make it
     names = _compiled_only_names()
-    assert {"evaluate_rates", "summation_density", "_fluid_pair_sums"} <= names
+    assert {"evaluate_rates", "summation_density", "_fluid_pair_sums"} <= set().union(
+        *names.values())
+    forbidden = {f"sphcore.{module}.{name}" for module, members in names.items()
+                 for name in members}
     root = Path(__file__).resolve().parents[1]
-    python_level = [root / "sphcore" / f"{m}.py" for m in ("simulation", "porous", "scenes")]
+    files = sorted((root / "sphcore").glob("*.py"))
     for folder in ("porescale", "femref", "workflow/scripts", "tests"):
-        python_level += sorted((root / folder).rglob("*.py"))
-    for path in python_level:
-        tree = ast.parse(path.read_text())
-        modules, functions = _sphcore_bindings(tree)
-        if path.parent.name == "sphcore":
-            modules |= {"integrator", "rates", "boundaries", "viscosity", "neighbours"}
-        for node in ast.walk(tree):
-            if not isinstance(node, ast.Call):
-                continue
-            func = node.func
-            if isinstance(func, ast.Attribute) and isinstance(func.value, ast.Name):
-                called = func.attr if func.value.id in modules else None
-            else:
-                called = func.id if isinstance(func, ast.Name) and func.id in functions else None
-            assert called not in names, f"{path.name}:{node.lineno} calls {called}"
+        files += sorted((root / folder).rglob("*.py"))
+    for path in files:
+        for line, callee in _python_level_calls(path, names):
+            assert callee not in forbidden, f"{path.name}:{line} calls {callee} from Python"
 
 
-def test_the_pair_sums_compile_once_per_variant_with_a_signed_index():
+def test_the_pair_sums_are_never_compiled_with_an_unsigned_index():
     # a parallel loop's index is unsigned in its worker and signed where Numba first types
-    # the loop: without the cast in rates.particle the pair sums compile twice per variant
+    # the loop: without the cast in rates.particle the pair sums compile twice per variant.
+    # Reads Numba's private cache index: a Numba that changes it makes this test error.
     from sphcore import rates
     from sphcore.simulation import jit_warmup
 
     jit_warmup(scenes=("cell",))
     for pair_sums in (rates._fluid_pair_sums, rates._side_pair_sums):
         cached = [str(key[0]) for key in pair_sums._cache._cache_file._load_index()]
-        assert cached and not any("Particle(uint64" in signature for signature in cached)
+        unsigned = [signature for signature in cached if "Particle(uint64" in signature]
+        assert cached and not unsigned, f"{pair_sums.__name__}: {len(unsigned)} of " \
+            f"{len(cached)} cached signatures take an unsigned particle index"
