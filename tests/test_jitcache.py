@@ -104,8 +104,8 @@ def _compiled_only_names():
     return names
 
 
-def _imported_module(node, path):
-    """The absolute module an ``ImportFrom`` node of ``path`` imports from."""
+def _imported_module(node):
+    """The absolute module an ``ImportFrom`` node imports from (relative: within sphcore)."""
     if not node.level:
         return node.module or ""
     return "sphcore" + (f".{node.module}" if node.module else "")
@@ -121,7 +121,7 @@ def _python_level_calls(path, sphcore_modules):
                       for name in sphcore_modules.get(path.stem, ())})
     for node in ast.walk(tree):
         if isinstance(node, ast.ImportFrom):
-            module = _imported_module(node, path)
+            module = _imported_module(node)
             if module.split(".")[0] == "sphcore":
                 for alias in node.names:
                     bound[alias.asname or alias.name] = f"{module}.{alias.name}"
