@@ -85,7 +85,7 @@ def _fluid_distances(position, side_count, surface):
                                              surface.spacing), surface.min_distance)
 
 
-@njit(cache=True)
+@compiled_only()
 def fluid_surface_distances(position, side_count, surface):
     """Fill surface.fluid_distance[f] = max(d(x_f), min_distance) [m], once per step, for
     the fluid particles f that have a solid neighbour in their list (side_count[f] > 0: in
@@ -115,7 +115,7 @@ class ShepardSums(NamedTuple):
     v2: float
 
 
-@njit(cache=True, fastmath=PAIR_LOOP_FASTMATH)
+@compiled_only(fastmath=PAIR_LOOP_FASTMATH)
 def shepard_sums(particles, w, n_fluid, fluid, domain, lists, surface, inv_h, norm):
     """:class:`ShepardSums` of solid particle w from the predicted state; the distance
     sums stay 0 when ``surface`` is None (Adami's no-slip). inv_h = 1/h [1/m], norm the

@@ -159,7 +159,7 @@ def lattice_order(position, n, domain, spacing):
     return perm
 
 
-@njit(cache=True)
+@compiled_only()
 def sort_by_lattice_cell(particles, n, domain, spacing):
     """Permute the first n (fluid) particles of every array of ``particles`` into the
     initial lattice's order (:func:`lattice_order`). Shear flow scrambles that order
@@ -199,7 +199,7 @@ def _permute_scalars(values, perm):
         values[i] = moved[i]
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def list_capacity(lists):
     """Neighbours a row of the Verlet lists holds (the pair and the side lists alike): a
     build that returns more has overflowed, and the pair loops must not run on it."""
@@ -222,7 +222,7 @@ def copy_scalars(source, target):
         target[i] = source[i]
 
 
-@njit(cache=True)
+@compiled_only()
 def rebuild_neighbours(particles, n_fluid, domain, lists):
     """Rebuild the Verlet lists of all particles (the first n_fluid fluid, the rest solid)
     from a fresh cell list; return the largest list length."""
@@ -266,22 +266,27 @@ def evaluate_rates(particles, n, fluid, eos, domain, lists, terms):
                 terms.implicit_viscosity)
 
 
-@njit(cache=True)
-def compute_rates(particles, n, fluid, eos, domain, lists, terms):
-    """Rates of the n fluid particles at the current state (position, velocity, density),
-    and the boundary values of the solid particles n..; used once at start-up."""
+@njit(cache=True, inline="always")
+def _begin(particles, n, fluid, eos, domain, lists, terms, max_nbr):
+    """The run's start: the Verlet lists built, then the rates of the n fluid particles and
+    the boundary values of the solid particles n.. taken at the initial state. Returns False
+    (and takes no rates) if a list holds more than max_nbr neighbours."""
+    if rebuild_neighbours(particles, n, domain, lists) > max_nbr:
+        return False
     copy_vectors(particles.velocity, particles.velocity_predicted)
     copy_scalars(particles.density, particles.density_predicted)
     if terms.continuity is not None:
         equation_of_state(particles.density_predicted, particles.pressure_terms, n, eos)
     evaluate_rates(particles, n, fluid, eos, domain, lists, terms)
+    # with summation density the initial density is the one of the initial positions
     copy_vectors(particles.velocity_predicted, particles.velocity)
     copy_scalars(particles.density_predicted, particles.density)
+    return True
 
 
 @njit(cache=True)
 def advance(n_steps, dt, particles, n, fluid, eos, domain, lists, terms, guard, skin,
-            sort_spacing):
+            sort_spacing, start):
     """Advance the n fluid particles ``n_steps`` steps of size dt [s]; the particles from n
     on are fixed solid particles whose boundary values are renewed every step. Returns a
     :class:`Chunk`; its mean_u is the time average of the mean u_x over the chunk, which
@@ -293,10 +298,14 @@ def advance(n_steps, dt, particles, n, fluid, eos, domain, lists, terms, guard, 
     once a pair's distance may have changed by the skin [m]
     (:func:`sphcore.neighbours.pair_distance_change_bound`); sort_spacing > 0 [m]: the
     fluid particles are put back in lattice order (:func:`sort_by_lattice_cell`) at each
-    rebuild.
+    rebuild. start: the run's first call, which builds the lists and takes the rates at the
+    initial state before its steps (:func:`_begin`; n_steps may be 0). One entry point does
+    both because each Python entry re-optimises all the code it calls (docs/decisions.md).
     """
     continuity_density = terms.continuity is not None
     max_nbr = list_capacity(lists)
+    if start and not _begin(particles, n, fluid, eos, domain, lists, terms, max_nbr):
+        return Chunk(STATUS_NEIGHBOUR_OVERFLOW, 0, 0.0, 0, -1, 0.0)
     largest_dev = 0.0
     rebuilds = 0
     sum_mean_u = 0.0
@@ -318,4 +327,5 @@ def advance(n_steps, dt, particles, n, fluid, eos, domain, lists, terms, guard, 
             largest_dev = max(largest_dev, dev)
             if status != STATUS_OK:
                 return Chunk(status, step + 1, largest_dev, rebuilds, culprit, 0.0)
-    return Chunk(STATUS_OK, n_steps, largest_dev, rebuilds, -1, sum_mean_u / n_steps)
+    return Chunk(STATUS_OK, n_steps, largest_dev, rebuilds, -1,
+                 sum_mean_u / n_steps if n_steps > 0 else 0.0)

@@ -28,9 +28,10 @@ def compiled_only(**options):
     """``njit(cache=True, **options)`` for a function that only other compiled functions
     call: Numba then builds no Python or C entry for it. Such an entry would unbox every
     array of the state containers (Particles, NeighbourLists, Terms) as a separate value,
-    a large share of the generated code and of the cold compile (docs/decisions.md, D63).
-    Calling such a function from Python crashes the interpreter: Python code calls the
-    entry points (``integrator.advance``, ...)."""
+    a large share of the generated code and of the cold compile (docs/decisions.md, D63,
+    D64). Calling such a function from Python crashes the interpreter: the time stepping has
+    the one entry point ``integrator.advance``, and the unit tests reach the others through
+    ``tests/compiled_entries.py``."""
     return njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True, **options)
 
 

@@ -20,6 +20,8 @@ import math
 import numpy as np
 from numba import njit, prange
 
+from .jitcache import compiled_only
+
 IMAGE_REAL = 0
 IMAGE_BOTTOM = 1
 IMAGE_TOP = 2
@@ -50,7 +52,7 @@ def image_y(y, image, ly):
     return y
 
 
-@njit(cache=True)
+@compiled_only()
 def bin_particles(position, domain, lists):
     """Counting sort of all particles into the lists' cells_x x cells_y grid over the domain.
 
@@ -114,7 +116,7 @@ def _skip_pair(image, fluid_i, fluid_j, i, j):
     return (fluid_i and fluid_j and j <= i) or (not fluid_i and not fluid_j)
 
 
-@njit(cache=True, parallel=True)
+@compiled_only(parallel=True)
 def build_verlet_list(position, n_fluid, domain, lists):
     """Fill the Verlet lists of all particles; return the largest count.
 
@@ -193,7 +195,7 @@ def full_pairs(n_fluid, lists):
     return pairs
 
 
-@njit(cache=True)
+@compiled_only()
 def pair_distance_change_bound(particles, n, domain, fixed_partners):
     """Bound [m] on how far any pair's distance has changed since the last list build.
 

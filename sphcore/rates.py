@@ -198,7 +198,7 @@ def _reduced_sums(scratch, i, fluid):
     return ax, ay, rate, sx, sy
 
 
-@njit(cache=True, parallel=True, fastmath=PAIR_LOOP_FASTMATH)
+@compiled_only(parallel=True, fastmath=PAIR_LOOP_FASTMATH)
 def fluid_rates(particles, fluid, domain, lists, continuity, stress, xsph_eps, repulsion,
                 transport_coef, mirror_walls, implicit):
     """Fill acceleration [m/s^2], density_rate [kg/(m^3 s)] (continuity density only) and

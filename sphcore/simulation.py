@@ -446,29 +446,21 @@ class Solver:
                        f"{self.particles.density[culprit]:.6g} kg/m^3)")
         raise SimulationDiverged(criterion, step, step * self.dt, detail, remedy, largest_dev)
 
-    def rebuild_neighbours(self):
-        """Rebuild the Verlet lists from the current positions; return the longest list."""
-        return integrator.rebuild_neighbours(self.particles, self.scene.n_fluid, self.domain,
-                                             self.lists)
-
-    def compute_rates(self):
-        """Boundary values and rates at the current state (the lists must be current)."""
-        integrator.compute_rates(self.particles, self.scene.n_fluid, self.fluid, self.eos,
-                                 self.domain, self.lists, self.terms)
-
-    def advance(self, steps):
-        """Advance ``steps`` steps in Numba; return the :class:`integrator.Chunk`."""
+    def advance(self, steps, start=False):
+        """Advance ``steps`` steps in Numba; return the :class:`integrator.Chunk`. start:
+        first build the lists and take the rates at the current state (see :meth:`start`)."""
         return integrator.advance(
             steps, self.dt, self.particles, self.scene.n_fluid, self.fluid, self.eos,
             self.domain, self.lists, self.terms, self.guard, self.skin,
-            float(self.scene.spacing) if self.scheme.sort_by_cell else 0.0)
+            float(self.scene.spacing) if self.scheme.sort_by_cell else 0.0, start)
 
-    def _start(self):
-        """First list build and rates; a clumped initial state is refused before any step."""
-        if self.rebuild_neighbours() > integrator.list_capacity(self.lists):
+    def start(self):
+        """Build the Verlet lists and take the rates and the solid particles' boundary values
+        at the current state; a clumped state is refused before any step."""
+        chunk = self.advance(0, start=True)
+        if chunk.status != integrator.STATUS_OK:
             # the pair loops would read past the lists' rows
-            self._raise(integrator.STATUS_NEIGHBOUR_OVERFLOW, 0, -1)
-        self.compute_rates()
+            self._raise(chunk.status, 0, chunk.culprit)
 
     def _total_steps(self):
         ctl = self.control
@@ -521,7 +513,7 @@ class Solver:
             raise ValueError("Solver.run: until is not allowed with stop = 'steady' (the "
                              "steady test decides when that run ends); allowed: stop = "
                              "'time' or 'steps'")
-        self._start()
+        self.start()
         total_steps = self._total_steps()
         detector = SteadyDetector(ctl.steady_tolerance, ctl.steady_consecutive,
                                   ctl.steady_window)

@@ -61,8 +61,7 @@ def study_scheme(config, **overrides):
 
 def rates(solver):
     """(acceleration, density rate, drift velocity) of a prepared solver's initial state."""
-    solver.rebuild_neighbours()
-    solver.compute_rates()
+    solver.start()
     p = solver.particles
     return p.acceleration, p.density_rate, p.drift
 

@@ -1,6 +1,7 @@
 import numpy as np
 import pytest
 
+import compiled_entries as entries
 from sphcore import neighbours as nb
 from sphcore.state import Domain, allocate_lists
 
@@ -9,8 +10,8 @@ def _lists(pos, n_fluid, domain, radius):
     """Verlet lists of all particles in ``pos`` (the first n_fluid fluid), rows of 200."""
     ncx, ncy = nb.grid_shape(domain.lx, domain.ly, radius)
     lists = allocate_lists(radius, ncx, ncy, n_fluid, pos.shape[0], 200)
-    nb.bin_particles(pos, domain, lists)
-    largest = nb.build_verlet_list(pos, n_fluid, domain, lists)
+    entries.bin_particles(pos, domain, lists)
+    largest = entries.build_verlet_list(pos, n_fluid, domain, lists)
     assert largest <= 200
     return lists
 
@@ -92,7 +93,7 @@ def _moved(displacements, fixed=False, walls=False):
     moved = namedtuple("Moved", "position position_at_build")
     particles = moved(np.mod(at_build + displacements, 1.0), at_build)
     domain = Domain(1.0, 1.0, True, not walls, walls, walls)
-    return nb.pair_distance_change_bound(particles, n, domain, fixed)
+    return entries.pair_distance_change_bound(particles, n, domain, fixed)
 
 
 def test_a_common_drift_does_not_count_towards_a_list_rebuild():

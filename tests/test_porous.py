@@ -46,11 +46,10 @@ def test_continuity_sees_solid_particles_at_rest(config):
     scene = porous_cell(cylinder_cell(0.5e-3), 24, 0.2, 1e-6, 1.1)
     solver = Solver(scene, _scheme(config, density="continuity"),
                     Control(stop="steps", steps=1, sample_interval=1e-3))
-    from sphcore.rates import fluid_rates
+    from compiled_entries import fluid_rates
 
     n = scene.n_fluid
-    solver.rebuild_neighbours()
-    solver.compute_rates()
+    solver.start()
     p = solver.particles
     p.velocity_predicted[n:] = np.random.default_rng(1).normal(size=(solver.n_total - n, 2))
     t = solver.terms
@@ -255,21 +254,21 @@ def _solid_values(config, scene, mode):
     """u_x of the solid particles from the fluid's velocities, no-slip ``mode`` (adami,
     quadratic, or linear: the linear extrapolation to the true surface alone, the value
     the quadratic fit starts from)."""
+    from compiled_entries import shepard_sums
     from sphcore import boundaries
     from sphcore.kernel import norm_2d
 
     no_slip = "adami" if mode == "adami" else "quadratic"
     solver = Solver(scene, _scheme(config, no_slip_mode=no_slip),
                     Control(stop="steps", steps=1, sample_interval=1e-3))
-    solver.rebuild_neighbours()
-    solver.compute_rates()
+    solver.start()
     p, n = solver.particles, scene.n_fluid
     if mode != "linear":
         return p.velocity[n:, 0].copy()
     surface, h = solver.terms.surface_no_slip, solver.smoothing_length
     return np.array([boundaries.linear_no_slip(
-        boundaries.shepard_sums(p, w, n, solver.fluid, solver.domain, solver.lists, surface,
-                                1.0 / h, norm_2d(h)), w - n, surface)[0]
+        shepard_sums(p, w, n, solver.fluid, solver.domain, solver.lists, surface, 1.0 / h,
+                     norm_2d(h)), w - n, surface)[0]
         for w in range(n, solver.n_total)])
 
 
@@ -277,13 +276,14 @@ def test_surface_distances_are_looked_up_at_every_fluid_neighbour_of_the_solid_o
     # the no-slip reads the fluid's surface distances at the fluid neighbours of solid
     # particles: those get the raster value, and the fluid with no solid neighbour (most of
     # it) is skipped
-    from sphcore.boundaries import fluid_surface_distances, surface_distances
+    from compiled_entries import fluid_surface_distances
+    from sphcore.boundaries import surface_distances
 
     scene = porous_cell(cylinder_cell(0.564e-3), 32, 0.2, 1e-6, 1.1)
     solver = Solver(scene, _scheme(config, no_slip_mode="quadratic"),
                     Control(stop="steps", steps=1, sample_interval=1e-3))
     n, pos = scene.n_fluid, solver.particles.position
-    solver.rebuild_neighbours()
+    solver.start()
     surface, lists = solver.terms.surface_no_slip, solver.lists
     surface.fluid_distance[:] = np.nan
     fluid_surface_distances(pos, lists.side_count, surface)

@@ -412,7 +412,7 @@ def test_the_lists_hold_every_pair_within_the_kernel_support_at_every_step(confi
         scene = porous_cell(cylinder_cell(0.5e-3), 16, 0.2, 1e-6, s.smoothing_length_ratio)
         scene.velocities[:, 0] = 2e-3
     solver = Solver(scene, s, Control(stop="steps", steps=150, sample_interval=0.01))
-    solver._start()
+    solver.start()
     radius = 3.0 * solver.smoothing_length
     rebuilds = 0
     for _ in range(150):
@@ -486,7 +486,7 @@ def test_lattice_cell_sort_restores_the_lattice_order(offset):
     # shuffled lattice points (cell centres, offset 1/2, or pixel centres on the grid lines,
     # offset 0, as image media place them) come back in the lattice's own x-major order,
     # and every per-particle array moves with its particle
-    from sphcore.integrator import sort_by_lattice_cell
+    from compiled_entries import sort_by_lattice_cell
     from sphcore.state import Domain, Particles
 
     n, dx = 12, 1e-3 / 12
