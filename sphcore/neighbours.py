@@ -116,6 +116,51 @@ def _skip_pair(image, fluid_i, fluid_j, i, j):
     return (fluid_i and fluid_j and j <= i) or (not fluid_i and not fluid_j)
 
 
+@compiled_only()
+def _particle_lists(i, position, n_fluid, domain, lists):
+    """Particle i's rows of the Verlet lists (see :func:`build_verlet_list`)."""
+    nbr, side, side_image = lists.pairs, lists.side, lists.side_image
+    pair_count, side_count = lists.pair_count, lists.side_count
+    cell_start, cell_particles = lists.cell_start, lists.cell_particles
+    max_nbr, max_side = nbr.shape[1], side.shape[1]
+    r2 = lists.radius * lists.radius
+    count = count_side = 0
+    fluid_i = i < n_fluid
+    xi = position[i, 0]
+    for image in range(3):
+        if image == IMAGE_BOTTOM and not (domain.wall_bottom and position[i, 1] < lists.radius):
+            continue
+        if image == IMAGE_TOP and not (domain.wall_top
+                                       and domain.ly - position[i, 1] < lists.radius):
+            continue
+        # mirroring is an isometry: image j' is near i iff j is near the image of i
+        yi = image_y(position[i, 1], image, domain.ly)
+        x0, nxv, y0, nyv = _visited_cells(xi, yi, domain, lists)
+        for a in range(nxv):
+            for b in range(nyv):
+                c = ((x0 + a) % lists.cells_x) * lists.cells_y + (y0 + b) % lists.cells_y
+                for k in range(cell_start[c], cell_start[c + 1]):
+                    j = cell_particles[k]
+                    fluid_j = j < n_fluid
+                    if _skip_pair(image, fluid_i, fluid_j, i, j):
+                        continue
+                    dx = min_image(xi - position[j, 0], domain.lx, domain.periodic_x)
+                    dy = min_image(yi - position[j, 1], domain.ly, domain.periodic_y)
+                    if dx * dx + dy * dy < r2:
+                        if image == IMAGE_REAL and (fluid_j or not fluid_i):
+                            if count < max_nbr:
+                                nbr[i, count] = j
+                            count += 1
+                        else:
+                            if count_side < max_side:
+                                side[i, count_side] = j
+                                side_image[i, count_side] = image
+                            count_side += 1
+    pair_count[i] = count
+    if fluid_i:
+        side_count[i] = count_side   # side lists have rows for fluid particles only
+
+
 @compiled_only(parallel=True)
 def build_verlet_list(position, n_fluid, domain, lists):
     """Fill the Verlet lists of all particles; return the largest count.
@@ -130,47 +175,10 @@ def build_verlet_list(position, n_fluid, domain, lists):
     A list whose count exceeds its width keeps counting without writing, so the caller sees
     the overflow in the return value and can refuse the list.
     """
-    nbr, side, side_image = lists.pairs, lists.side, lists.side_image
-    pair_count, side_count = lists.pair_count, lists.side_count
-    cell_start, cell_particles = lists.cell_start, lists.cell_particles
-    max_nbr, max_side = nbr.shape[1], side.shape[1]
-    r2 = lists.radius * lists.radius
+    # a loop body of one call: the parallel loop's compile grows with its body (D64); the
+    # signed index gives the callee one signature
     for i in prange(position.shape[0]):
-        count = count_side = 0
-        fluid_i = i < n_fluid
-        xi = position[i, 0]
-        for image in range(3):
-            if image == IMAGE_BOTTOM and not (domain.wall_bottom and position[i, 1] < lists.radius):
-                continue
-            if image == IMAGE_TOP and not (domain.wall_top
-                                           and domain.ly - position[i, 1] < lists.radius):
-                continue
-            # mirroring is an isometry: image j' is near i iff j is near the image of i
-            yi = image_y(position[i, 1], image, domain.ly)
-            x0, nxv, y0, nyv = _visited_cells(xi, yi, domain, lists)
-            for a in range(nxv):
-                for b in range(nyv):
-                    c = ((x0 + a) % lists.cells_x) * lists.cells_y + (y0 + b) % lists.cells_y
-                    for k in range(cell_start[c], cell_start[c + 1]):
-                        j = cell_particles[k]
-                        fluid_j = j < n_fluid
-                        if _skip_pair(image, fluid_i, fluid_j, i, j):
-                            continue
-                        dx = min_image(xi - position[j, 0], domain.lx, domain.periodic_x)
-                        dy = min_image(yi - position[j, 1], domain.ly, domain.periodic_y)
-                        if dx * dx + dy * dy < r2:
-                            if image == IMAGE_REAL and (fluid_j or not fluid_i):
-                                if count < max_nbr:
-                                    nbr[i, count] = j
-                                count += 1
-                            else:
-                                if count_side < max_side:
-                                    side[i, count_side] = j
-                                    side_image[i, count_side] = image
-                                count_side += 1
-        pair_count[i] = count
-        if fluid_i:
-            side_count[i] = count_side   # side lists have rows for fluid particles only
+        _particle_lists(np.int64(i), position, n_fluid, domain, lists)
     largest = 0
     for i in range(position.shape[0]):
         largest = max(largest, lists.pair_count[i])
