@@ -285,8 +285,8 @@ def _begin(particles, n, fluid, eos, domain, lists, terms, max_nbr):
 
 
 @njit(cache=True)
-def advance(n_steps, dt, particles, n, fluid, eos, domain, lists, terms, guard, skin,
-            sort_spacing, start):
+def advance(n_steps, dt, particles, n, fluid, eos, domain, lists, terms, guard, upkeep,
+            start):
     """Advance the n fluid particles ``n_steps`` steps of size dt [s]; the particles from n
     on are fixed solid particles whose boundary values are renewed every step. Returns a
     :class:`Chunk`; its mean_u is the time average of the mean u_x over the chunk, which
@@ -295,12 +295,13 @@ def advance(n_steps, dt, particles, n, fluid, eos, domain, lists, terms, guard, 
 
     Guard checks run every ``guard.check_every`` steps and after the last step, so a
     divergence is caught within check_every steps of its first sign. The lists are rebuilt
-    once a pair's distance may have changed by the skin [m]
-    (:func:`sphcore.neighbours.pair_distance_change_bound`); sort_spacing > 0 [m]: the
-    fluid particles are put back in lattice order (:func:`sort_by_lattice_cell`) at each
-    rebuild. start: the run's first call, which builds the lists and takes the rates at the
-    initial state before its steps (:func:`_begin`; n_steps may be 0). One entry point does
-    both because each Python entry re-optimises all the code it calls (docs/decisions.md).
+    once a pair's distance may have changed by ``upkeep.skin`` [m]
+    (:func:`sphcore.neighbours.pair_distance_change_bound`); ``upkeep.sort_spacing`` > 0
+    [m]: the fluid particles are put back in lattice order (:func:`sort_by_lattice_cell`)
+    at each rebuild. start: the run's first call, which builds the lists and takes the
+    rates at the initial state before its steps (:func:`_begin`; n_steps may be 0). One
+    entry point does both because each Python entry re-optimises all the code it calls
+    (docs/decisions.md, D64).
     """
     continuity_density = terms.continuity is not None
     max_nbr = list_capacity(lists)
@@ -312,10 +313,10 @@ def advance(n_steps, dt, particles, n, fluid, eos, domain, lists, terms, guard, 
     for step in range(n_steps):
         _drift_predict(particles, n, dt, eos, domain, continuity_density)
         if pair_distance_change_bound(particles, n, domain,
-                                      terms.solid_particles is not None) > skin:
+                                      terms.solid_particles is not None) > upkeep.skin:
             rebuilds += 1
-            if sort_spacing > 0.0:
-                sort_by_lattice_cell(particles, n, domain, sort_spacing)
+            if upkeep.sort_spacing > 0.0:
+                sort_by_lattice_cell(particles, n, domain, upkeep.sort_spacing)
             if rebuild_neighbours(particles, n, domain, lists) > max_nbr:
                 return Chunk(STATUS_NEIGHBOUR_OVERFLOW, step + 1, largest_dev, rebuilds, -1, 0.0)
         evaluate_rates(particles, n, fluid, eos, domain, lists, terms)

@@ -27,8 +27,9 @@ from .kernel import SUPPORT, w_quintic
 from .neighbours import grid_shape
 from .porous import porous_cell
 from .scenes import poiseuille_channel
-from .state import (ArtificialStress, Domain, EquationOfState, Fluid, Guard, MirrorWalls,
-                    SurfaceNoSlip, Terms, WallRepulsion, allocate_lists, allocate_particles)
+from .state import (ArtificialStress, Domain, EquationOfState, Fluid, Guard, ListUpkeep,
+                    MirrorWalls, SurfaceNoSlip, Terms, WallRepulsion, allocate_lists,
+                    allocate_particles)
 from .steady import SteadyDetector
 from .timestep import morris_sound_speed, time_step_limits
 
@@ -392,8 +393,9 @@ class Solver:
         self.steps_per_sample = int(round(control.sample_interval / self.dt))
         dx = scene.spacing
         self.smoothing_length = h = scheme.smoothing_length_ratio * dx
-        self.skin = scheme.skin_ratio * h
-        self.lists = neighbour_lists(scene, SUPPORT * h + self.skin)
+        skin = scheme.skin_ratio * h
+        self.lists = neighbour_lists(scene, SUPPORT * h + skin)
+        self.list_upkeep = ListUpkeep(skin, float(dx) if scheme.sort_by_cell else 0.0)
         self.n_total = scene.n_fluid + scene.n_solid
         self.particles = allocate_particles(
             np.vstack([scene.positions, scene.solid_positions]),
@@ -451,8 +453,7 @@ class Solver:
         first build the lists and take the rates at the current state (see :meth:`start`)."""
         return integrator.advance(
             steps, self.dt, self.particles, self.scene.n_fluid, self.fluid, self.eos,
-            self.domain, self.lists, self.terms, self.guard, self.skin,
-            float(self.scene.spacing) if self.scheme.sort_by_cell else 0.0, start)
+            self.domain, self.lists, self.terms, self.guard, self.list_upkeep, start)
 
     def start(self):
         """Build the Verlet lists and take the rates and the solid particles' boundary values

@@ -150,6 +150,13 @@ class NeighbourLists(NamedTuple):
     pair_weights: np.ndarray         # (threads, width), see summation_density
 
 
+class ListUpkeep(NamedTuple):
+    """When the time stepper rebuilds the Verlet lists (integrator.advance)."""
+
+    skin: float                      # [m] rebuild once a pair's distance may have changed by it
+    sort_spacing: float              # [m] lattice spacing of the sort at a rebuild; 0: no sort
+
+
 class Guard(NamedTuple):
     """Divergence guard of the time stepper (integrator.guard_check)."""
 
