@@ -49,7 +49,7 @@ class Chunk(NamedTuple):
     max_density_deviation: float     # largest |rho/rho0 - 1| seen at the guard checks
     rebuilds: int                    # Verlet-list rebuilds
     culprit: int                     # particle that fired the guard, -1 if none
-    mean_u: float                    # time average over the chunk of the mean u_x [m/s]
+    mean_u: float                    # chunk average of the mean u_x [m/s]; 0 without steps
 
 
 @compiled_only(parallel=True)
@@ -300,8 +300,8 @@ def advance(n_steps, dt, particles, n, fluid, eos, domain, lists, terms, guard, 
     [m]: the fluid particles are put back in lattice order (:func:`sort_by_lattice_cell`)
     at each rebuild. start: the run's first call, which builds the lists and takes the
     rates at the initial state before its steps (:func:`_begin`; n_steps may be 0). One
-    entry point does both because each Python entry re-optimises all the code it calls
-    (docs/decisions.md, D64).
+    entry point does both: each separately compiled function re-optimises all the code it
+    calls, and a Python entry adds the unboxing of every array (docs/decisions.md, D64).
     """
     continuity_density = terms.continuity is not None
     max_nbr = list_capacity(lists)

@@ -382,7 +382,7 @@ class Solver:
     """A prepared SPH run of one scene: arrays allocated, sound speed and dt chosen.
 
     Its state is in named containers (:mod:`sphcore.state`): ``particles``, ``fluid``,
-    ``eos``, ``domain``, ``lists``, ``terms`` and ``guard``.
+    ``eos``, ``domain``, ``lists``, ``terms``, ``guard`` and ``list_upkeep``.
     """
 
     def __init__(self, scene, scheme, control):
@@ -453,7 +453,7 @@ class Solver:
         first build the lists and take the rates at the current state (see :meth:`start`)."""
         return integrator.advance(
             steps, self.dt, self.particles, self.scene.n_fluid, self.fluid, self.eos,
-            self.domain, self.lists, self.terms, self.guard, self.list_upkeep, start)
+            self.domain, self.lists, self.terms, self.guard, self.list_upkeep, bool(start))
 
     def start(self):
         """Build the Verlet lists and take the rates and the solid particles' boundary values

@@ -151,8 +151,8 @@ def _python_level_calls(path, sphcore_modules):
 def test_no_python_code_calls_a_compiled_only_function():
     # such a call would crash the interpreter; only compiled sphcore code may make it
     names = _compiled_only_names()
-    assert {"evaluate_rates", "summation_density", "_fluid_pair_sums"} <= set().union(
-        *names.values())
+    assert {"evaluate_rates", "summation_density", "_fluid_pair_sums", "fluid_rates",
+            "build_verlet_list", "rebuild_neighbours"} <= set().union(*names.values())
     forbidden = {f"sphcore.{module}.{name}" for module, members in names.items()
                  for name in members}
     root = Path(__file__).resolve().parents[1]
