@@ -22,7 +22,7 @@ from .boundaries import ghost_velocity, lennard_jones
 from .jitcache import compiled_only
 from .kernel import PAIR_LOOP_FASTMATH, norm_2d, pair_kernel, w_dw_quintic
 from .neighbours import image_y, min_image
-from .state import SCATTER_COLUMNS
+from .state import SCATTER_COLUMNS, TASK_PARTICLES
 from .terms import (artificial_stress, continuity_rate, morris_viscosity, pair_acceleration,
                     pressure_coefficient, store_pressure_terms, transport_velocity_weight,
                     xsph_weight)
@@ -55,9 +55,8 @@ class Particle(NamedTuple):
 
 @njit(cache=True, inline="always")
 def particle(particles, i):
-    """:class:`Particle` i of the predicted state. The index is made int64: a parallel
-    loop's index is unsigned inside its worker function and signed where Numba first types
-    the loop, and each type would compile the pair sums once more."""
+    """:class:`Particle` i of the predicted state, its index made int64 (Numba types
+    arithmetic of unsigned and signed integers as float)."""
     pos, vel, prs = particles.position, particles.velocity_predicted, particles.pressure_terms
     return Particle(np.int64(i), pos[i, 0], pos[i, 1], vel[i, 0], vel[i, 1],
                     particles.density_predicted[i], prs[i, 1], prs[i, 2], prs[i, 0] > 0.0,
@@ -83,7 +82,7 @@ def pair_momentum(me, particles, j, dx, dy, uij, vij, fluid, stress):
     return fx, fy, w, gx, gy, r, inv_r, visc
 
 
-@compiled_only(fastmath=PAIR_LOOP_FASTMATH)
+@njit(cache=True, inline="always")
 def _fluid_pair_sums(particles, me, thread, scratch, fluid, domain, lists, continuity,
                      stress, xsph_eps, transport_coef, implicit):
     """Sums (ax, ay, drho, drift x, drift y) of i over its fluid pairs j > i; j's shares go
@@ -130,7 +129,7 @@ def _fluid_pair_sums(particles, me, thread, scratch, fluid, domain, lists, conti
     return ax, ay, rate, sx, sy
 
 
-@compiled_only(fastmath=PAIR_LOOP_FASTMATH)
+@njit(cache=True, inline="always")
 def _side_pair_sums(particles, me, fluid, domain, lists, continuity, stress, xsph_eps,
                     repulsion, transport_coef, mirror_walls, implicit):
     """Sums (ax, ay, drho, drift x, drift y) of i over its side list: solid
@@ -198,6 +197,33 @@ def _reduced_sums(scratch, i, fluid):
     return ax, ay, rate, sx, sy
 
 
+@compiled_only(fastmath=PAIR_LOOP_FASTMATH)
+def _task_pair_sums(task, particles, fluid, domain, lists, continuity, stress, xsph_eps,
+                    repulsion, transport_coef, mirror_walls, implicit):
+    """The pair sums of fluid particles task * TASK_PARTICLES on (TASK_PARTICLES of them, or
+    up to the last), each particle's own into its row of this thread's slice of the scatter
+    buffer; the arguments as in :func:`fluid_rates`."""
+    scratch = lists.scatter
+    thread = get_thread_id()
+    n_fluid = lists.side_count.shape[0]
+    for i in range(task * TASK_PARTICLES, min((task + 1) * TASK_PARTICLES, n_fluid)):
+        me = particle(particles, i)
+        ax, ay, rate, sx, sy = _fluid_pair_sums(particles, me, thread, scratch, fluid, domain,
+                                                lists, continuity, stress, xsph_eps,
+                                                transport_coef, implicit)
+        sax = say = srate = ssx = ssy = 0.0
+        if lists.side_count[i] > 0:    # most particles have no side list
+            sax, say, srate, ssx, ssy = _side_pair_sums(particles, me, fluid, domain, lists,
+                                                        continuity, stress, xsph_eps,
+                                                        repulsion, transport_coef,
+                                                        mirror_walls, implicit)
+        scratch[thread, i, 0] += ax + sax
+        scratch[thread, i, 1] += ay + say
+        scratch[thread, i, 2] += rate + srate
+        scratch[thread, i, 3] += sx + ssx
+        scratch[thread, i, 4] += sy + ssy
+
+
 @compiled_only(parallel=True, fastmath=PAIR_LOOP_FASTMATH)
 def fluid_rates(particles, fluid, domain, lists, continuity, stress, xsph_eps, repulsion,
                 transport_coef, mirror_walls, implicit):
@@ -214,20 +240,9 @@ def fluid_rates(particles, fluid, domain, lists, continuity, stress, xsph_eps, r
     scratch = lists.scatter
     acc, drho, drift = particles.acceleration, particles.density_rate, particles.drift
     n_fluid = lists.side_count.shape[0]
-    for i in prange(n_fluid):
-        thread = get_thread_id()
-        me = particle(particles, i)
-        ax, ay, rate, sx, sy = _fluid_pair_sums(particles, me, thread, scratch, fluid, domain,
-                                                lists, continuity, stress, xsph_eps,
-                                                transport_coef, implicit)
-        sax, say, srate, ssx, ssy = _side_pair_sums(particles, me, fluid, domain, lists,
-                                                    continuity, stress, xsph_eps, repulsion,
-                                                    transport_coef, mirror_walls, implicit)
-        scratch[thread, i, 0] += ax + sax
-        scratch[thread, i, 1] += ay + say
-        scratch[thread, i, 2] += rate + srate
-        scratch[thread, i, 3] += sx + ssx
-        scratch[thread, i, 4] += sy + ssy
+    for task in prange((n_fluid + TASK_PARTICLES - 1) // TASK_PARTICLES):
+        _task_pair_sums(np.int64(task), particles, fluid, domain, lists, continuity, stress,
+                        xsph_eps, repulsion, transport_coef, mirror_walls, implicit)
     for i in prange(n_fluid):
         ax, ay, rate, sx, sy = _reduced_sums(scratch, i, fluid)
         if repulsion is not None:

@@ -28,6 +28,9 @@ PRESSURE_COLUMNS = 5
 # per particle, the sums a pair loop scatters to the other particle of each fluid pair:
 # acceleration x, y, density rate, drift x, y (see rates.fluid_rates)
 SCATTER_COLUMNS = 5
+# fluid particles per task of a parallel pair loop: a call from a parallel loop costs about
+# a pair loop of one particle, and a task of this many shares one call (docs/decisions.md)
+TASK_PARTICLES = 32
 
 
 class Particles(NamedTuple):

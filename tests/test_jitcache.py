@@ -151,7 +151,7 @@ def _python_level_calls(path, sphcore_modules):
 def test_no_python_code_calls_a_compiled_only_function():
     # such a call would crash the interpreter; only compiled sphcore code may make it
     names = _compiled_only_names()
-    assert {"evaluate_rates", "summation_density", "_fluid_pair_sums", "fluid_rates",
+    assert {"evaluate_rates", "summation_density", "_task_pair_sums", "fluid_rates",
             "build_verlet_list", "rebuild_neighbours"} <= set().union(*names.values())
     forbidden = {f"sphcore.{module}.{name}" for module, members in names.items()
                  for name in members}
@@ -166,14 +166,14 @@ def test_no_python_code_calls_a_compiled_only_function():
 
 def test_the_pair_sums_are_never_compiled_with_an_unsigned_index():
     # a parallel loop's index is unsigned in its worker and signed where Numba first types
-    # the loop: without the cast in rates.particle the pair sums compile twice per variant.
-    # Reads Numba's private cache index: a Numba that changes it makes this test error.
+    # the loop: without the cast in rates.fluid_rates the pair sums compile twice per
+    # variant. Reads Numba's private cache index: a Numba that changes it makes this test
+    # error.
     from sphcore import rates
     from sphcore.simulation import jit_warmup
 
     jit_warmup(scenes=("cell",))
-    for pair_sums in (rates._fluid_pair_sums, rates._side_pair_sums):
-        cached = [str(key[0]) for key in pair_sums._cache._cache_file._load_index()]
-        unsigned = [signature for signature in cached if "Particle(uint64" in signature]
-        assert cached and not unsigned, f"{pair_sums.__name__}: {len(unsigned)} of " \
-            f"{len(cached)} cached signatures take an unsigned particle index"
+    cached = [str(key[0]) for key in rates._task_pair_sums._cache._cache_file._load_index()]
+    unsigned = [signature for signature in cached if signature.startswith("(uint64")]
+    assert cached and not unsigned, f"{len(unsigned)} of {len(cached)} cached signatures " \
+        "of the pair sums take an unsigned task index"
