@@ -30,7 +30,7 @@ from .jitcache import compiled_only
 from .neighbours import bin_particles, build_verlet_list, pair_distance_change_bound
 from .rates import equation_of_state, fluid_rates, summation_density
 from .terms import store_pressure_terms
-from .viscosity import implicit_viscous_correction
+from .viscosity import implicit_viscous_correction, store_right_side
 
 STATUS_OK = 0
 STATUS_NONFINITE = 1
@@ -81,11 +81,16 @@ def _drift_predict(particles, n, dt, eos, domain, continuity_density):
 
 
 @compiled_only(parallel=True)
-def _correct(particles, n, dt, continuity_density):
+def _correct(particles, n, dt, continuity_density, implicit):
     """Trapezoidal update of velocity and (continuity) density; with summation density the
-    density is the one of the new positions. Returns the sum of u_x [m/s]."""
+    density is the one of the new positions. With implicit viscosity (``implicit``
+    active) also the right side of its solve (:func:`sphcore.viscosity.store_right_side`),
+    in this parallel loop rather than in a serial pass after it (D65). Returns the sum of
+    u_x [m/s]."""
     vel, rho, acc, acc_old = (particles.velocity, particles.density, particles.acceleration,
                               particles.acceleration_old)
+    pred, rhs, first_iterate = (particles.velocity_predicted, implicit.right_side,
+                                implicit.correction)
     half_dt = 0.5 * dt
     total_u = 0.0
     for i in prange(n):
@@ -95,6 +100,8 @@ def _correct(particles, n, dt, continuity_density):
             rho[i] += half_dt * (particles.density_rate_old[i] + particles.density_rate[i])
         else:
             rho[i] = particles.density_predicted[i]
+        if implicit.active:
+            store_right_side(vel, pred, rhs, first_iterate, i)
         total_u += vel[i, 0]
     return total_u
 
@@ -320,7 +327,8 @@ def advance(n_steps, dt, particles, n, fluid, eos, domain, lists, terms, guard, 
             if rebuild_neighbours(particles, n, domain, lists) > max_nbr:
                 return Chunk(STATUS_NEIGHBOUR_OVERFLOW, step + 1, largest_dev, rebuilds, -1, 0.0)
         evaluate_rates(particles, n, fluid, eos, domain, lists, terms)
-        total_u = _implicit_viscosity(_correct(particles, n, dt, continuity_density),
+        total_u = _implicit_viscosity(_correct(particles, n, dt, continuity_density,
+                                               terms.implicit_viscosity),
                                       particles, n, fluid, domain, lists, terms)
         sum_mean_u += total_u / n
         if (step + 1) % guard.check_every == 0 or step == n_steps - 1:

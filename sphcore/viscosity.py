@@ -28,7 +28,7 @@ import math
 from typing import NamedTuple
 
 import numpy as np
-from numba import get_thread_id, prange
+from numba import get_thread_id, njit, prange
 
 from .boundaries import extrapolation_ratio
 from .jitcache import compiled_only
@@ -126,12 +126,15 @@ def _solid_corrections(n_fluid, n_solid, lists, implicit, current):
 
 
 @compiled_only(parallel=True, fastmath=PAIR_LOOP_FASTMATH)
-def _sweep(lists, implicit, current, following, first):
+def _sweep(particles, lists, implicit, current, following, first, last):
     """One Jacobi sweep: ``following`` from ``current`` (both (n_fluid, 2) [m/s]); the
-    ``first`` sweep of a step also sums the diagonal D_i of the step's coefficients. A
-    side-list entry below n_fluid is a mirror image of a fluid particle (a channel), one
-    above it a solid particle (a porous cell): told apart by index, so one compiled sweep
-    serves both kinds of scene."""
+    ``first`` sweep of a step also sums the diagonal D_i of the step's coefficients, the
+    ``last`` one applies the correction (:func:`apply_correction`) and returns the sum of
+    u_x [m/s] (0 otherwise). A side-list entry below n_fluid is a mirror image of a fluid
+    particle (a channel), one above it a solid particle (a porous cell): told apart by
+    index, so one compiled sweep serves both kinds of scene. The correction is applied in
+    the sweep's own parallel loop: a serial pass after a parallel one reads and writes the
+    rows the other threads have just written, which costs as much as the sweep (D65)."""
     nbr, side, scratch = lists.pairs, lists.side, lists.scatter
     pair_c, side_c, diagonal = (implicit.pair_coefficient, implicit.side_coefficient,
                                 implicit.diagonal)
@@ -169,6 +172,9 @@ def _sweep(lists, implicit, current, following, first):
         scratch[thread, i, 2] += total
     half_dt = implicit.half_dt
     rhs = implicit.right_side
+    vel, pred, acc = particles.velocity, particles.velocity_predicted, particles.acceleration
+    inv_half_dt = 1.0 / half_dt
+    total_u = 0.0
     for i in prange(n_fluid):
         sx = sy = total = 0.0
         for thread in range(scratch.shape[0]):
@@ -183,37 +189,33 @@ def _sweep(lists, implicit, current, following, first):
         inv = 1.0 / (1.0 + half_dt * diagonal[i])
         following[i, 0] = (rhs[i, 0] + half_dt * sx) * inv
         following[i, 1] = (rhs[i, 1] + half_dt * sy) * inv
-
-
-# the two streaming passes are serial: O(n) and cheap beside a sweep, and each parallel
-# function would add seconds of JIT
-@compiled_only()
-def _right_side(particles, n, implicit):
-    vel, pred, rhs, e = (particles.velocity, particles.velocity_predicted, implicit.right_side,
-                         implicit.correction)
-    for i in range(n):
-        for c in range(2):
-            rhs[i, c] = vel[i, c] - pred[i, c]
-            e[i, c] = rhs[i, c]
-
-
-@compiled_only()
-def _apply(particles, n, implicit, correction):
-    """v^{n+1} = v* + e, and the step's acceleration made the one at v^{n+1}: a += L e,
-    with L e = (e - r) / (dt/2) from the implicit equation. Without it the next step's
-    predictor and trapezoid would take the viscous acceleration at v*, whose explicit
-    error grows without bound beyond the viscous limit (growth 2.8 per step at z = 3);
-    with it the step is Crank-Nicolson's. Returns the sum of u_x [m/s]."""
-    vel, pred, acc, rhs = (particles.velocity, particles.velocity_predicted,
-                           particles.acceleration, implicit.right_side)
-    inv_half_dt = 1.0 / implicit.half_dt
-    total_u = 0.0
-    for i in range(n):
-        for c in range(2):
-            vel[i, c] = pred[i, c] + correction[i, c]
-            acc[i, c] += (correction[i, c] - rhs[i, c]) * inv_half_dt
-        total_u += vel[i, 0]
+        if last:
+            total_u += apply_correction(vel, pred, acc, rhs, following, i, inv_half_dt)
     return total_u
+
+
+@njit(cache=True, inline="always")
+def store_right_side(velocity, predicted, right_side, correction, i):
+    """Particle i's right side r = v_T - v* [m/s] of the implicit equation, and the first
+    iterate e = r (``correction``), from the trapezoidal velocity v_T (``velocity``) and the
+    predicted one."""
+    for c in range(2):
+        right_side[i, c] = velocity[i, c] - predicted[i, c]
+        correction[i, c] = right_side[i, c]
+
+
+@njit(cache=True, inline="always")
+def apply_correction(velocity, predicted, acceleration, right_side, correction, i,
+                     inv_half_dt):
+    """v^{n+1} = v* + e for particle i, and the step's acceleration made the one at v^{n+1}:
+    a += L e, with L e = (e - r) / (dt/2) from the implicit equation. Without it the next
+    step's predictor and trapezoid would take the viscous acceleration at v*, whose explicit
+    error grows without bound beyond the viscous limit (growth 2.8 per step at z = 3); with
+    it the step is Crank-Nicolson's. inv_half_dt = 2 / dt [1/s]. Returns u_x^{n+1} [m/s]."""
+    for c in range(2):
+        velocity[i, c] = predicted[i, c] + correction[i, c]
+        acceleration[i, c] += (correction[i, c] - right_side[i, c]) * inv_half_dt
+    return velocity[i, 0]
 
 
 @compiled_only()
@@ -224,14 +226,15 @@ def implicit_viscous_correction(particles, n, fluid, domain, lists, implicit, so
     the step's rate pass stored (``rates.fluid_rates``); ``solids`` (None in a scene
     without solid particles) and ``surface`` as in :class:`sphcore.state.Terms`. Returns
     the sum of u_x [m/s]."""
-    _right_side(particles, n, implicit)
     n_solid = particles.position.shape[0] - n
     if solids is not None:
         _solid_weights(particles, n, fluid, domain, lists, implicit, surface)
     current, following = implicit.correction, implicit.correction_next
+    total_u = 0.0
     for sweep in range(implicit.sweeps):
         if solids is not None:
             _solid_corrections(n, n_solid, lists, implicit, current)
-        _sweep(lists, implicit, current, following, sweep == 0)
+        total_u = _sweep(particles, lists, implicit, current, following, sweep == 0,
+                         sweep == implicit.sweeps - 1)
         current, following = following, current
-    return _apply(particles, n, implicit, current)
+    return total_u
