@@ -91,6 +91,7 @@ def _correct(particles, n, dt, continuity_density, implicit):
                               particles.acceleration_old)
     pred, rhs, first_iterate = (particles.velocity_predicted, implicit.right_side,
                                 implicit.correction)
+    implicit_active = implicit.active
     half_dt = 0.5 * dt
     total_u = 0.0
     for i in prange(n):
@@ -100,7 +101,7 @@ def _correct(particles, n, dt, continuity_density, implicit):
             rho[i] += half_dt * (particles.density_rate_old[i] + particles.density_rate[i])
         else:
             rho[i] = particles.density_predicted[i]
-        if implicit.active:
+        if implicit_active:
             store_right_side(vel, pred, rhs, first_iterate, i)
         total_u += vel[i, 0]
     return total_u
