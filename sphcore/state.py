@@ -29,7 +29,7 @@ PRESSURE_COLUMNS = 5
 # acceleration x, y, density rate, drift x, y (see rates.fluid_rates)
 SCATTER_COLUMNS = 5
 # fluid particles per task of a parallel pair loop: a call from a parallel loop costs about
-# a pair loop of one particle, and a task of this many shares one call (docs/decisions.md)
+# a pair loop of one particle, and a task of this many shares one call (docs/decisions.md, D65)
 TASK_PARTICLES = 32
 
 
