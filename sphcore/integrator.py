@@ -84,9 +84,9 @@ def _drift_predict(particles, n, dt, eos, domain, continuity_density):
 def _correct(particles, n, dt, continuity_density, implicit):
     """Trapezoidal update of velocity and (continuity) density; with summation density the
     density is the one of the new positions. With implicit viscosity (``implicit``
-    active) also the right side of its solve (:func:`sphcore.viscosity.store_right_side`),
-    in this parallel loop rather than in a serial pass after it (D65). Returns the sum of
-    u_x [m/s]."""
+    active) also the right side of its solve (:func:`sphcore.viscosity.store_right_side`):
+    a serial pass after this loop would re-read the rows the other threads have just
+    written, at the cost of a sweep (D65). Returns the sum of u_x [m/s]."""
     vel, rho, acc, acc_old = (particles.velocity, particles.density, particles.acceleration,
                               particles.acceleration_old)
     pred, rhs, first_iterate = (particles.velocity_predicted, implicit.right_side,

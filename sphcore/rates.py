@@ -2,8 +2,8 @@
 (acceleration, continuity density rate, drift), assembled from the terms of ``terms``.
 
 Each fluid pair is evaluated once and updates both particles (i's own sum, j's share into
-a per-thread slice of ``lists.scatter``, so the loop is parallel over i with no write
-races); the terms are antisymmetric (acceleration, drift) or symmetric (density rate) in i
+a per-thread slice of ``lists.scatter``, so the loop is parallel over tasks of particles
+with no write races); the terms are antisymmetric (acceleration, drift) or symmetric (density rate) in i
 and j, so linear momentum is conserved to round-off between real particles. The pairs that
 update i only (solid particles, mirror images across walls) are in the side lists.
 
@@ -55,10 +55,9 @@ class Particle(NamedTuple):
 
 @njit(cache=True, inline="always")
 def particle(particles, i):
-    """:class:`Particle` i of the predicted state, its index made int64 (Numba types
-    arithmetic of unsigned and signed integers as float)."""
+    """:class:`Particle` i of the predicted state."""
     pos, vel, prs = particles.position, particles.velocity_predicted, particles.pressure_terms
-    return Particle(np.int64(i), pos[i, 0], pos[i, 1], vel[i, 0], vel[i, 1],
+    return Particle(i, pos[i, 0], pos[i, 1], vel[i, 0], vel[i, 1],
                     particles.density_predicted[i], prs[i, 1], prs[i, 2], prs[i, 0] > 0.0,
                     prs[i, 3], prs[i, 4])
 
@@ -202,7 +201,9 @@ def _task_pair_sums(task, particles, fluid, domain, lists, continuity, stress, x
                     repulsion, transport_coef, mirror_walls, implicit):
     """The pair sums of fluid particles task * TASK_PARTICLES on (TASK_PARTICLES of them, or
     up to the last), each particle's own into its row of this thread's slice of the scatter
-    buffer; the arguments as in :func:`fluid_rates`."""
+    buffer; the arguments as in :func:`fluid_rates`. A separate serial function, not
+    inlined into the parallel loop: it writes arrays read off containers (the implicit
+    coefficients), which Numba drops inside a parallel loop (sphcore.state)."""
     scratch = lists.scatter
     thread = get_thread_id()
     n_fluid = lists.side_count.shape[0]

@@ -61,7 +61,11 @@ class ImplicitViscosity(NamedTuple):
 def allocate(active, sweeps, dt, n_fluid, n_solid, width):
     """Zeroed :class:`ImplicitViscosity` for ``sweeps`` Jacobi sweeps at time step dt [s]
     for n_fluid fluid and n_solid solid particles and lists of ``width``; an inactive one
-    holds 1-row arrays that nothing writes."""
+    holds 1-row arrays that nothing writes. An active solve needs at least one sweep: the
+    last one applies the correction."""
+    if active and int(sweeps) < 1:
+        raise ValueError(f"implicit_viscosity.sweeps = {sweeps}: an active implicit viscous "
+                         "solve takes at least 1 sweep")
     if not active:
         n_fluid = n_solid = width = 1
     n_solid = max(n_solid, 1)

@@ -197,3 +197,12 @@ def test_the_stiffer_viscous_bound_applies_to_scenes_with_the_surface_no_slip_on
         h = scheme.smoothing_length_ratio * scene.spacing
         assert limits["viscous"] == pytest.approx(factor * h * h / 1.0e-6)
     assert ts["viscous_solid"] < ts["viscous"]
+
+
+def test_an_active_solve_without_a_sweep_is_refused():
+    # the last sweep applies the correction, so zero sweeps would leave the velocity at v*
+    from sphcore.viscosity import allocate
+
+    with pytest.raises(ValueError, match="implicit_viscosity.sweeps = 0"):
+        allocate(True, 0, 1.0e-5, 10, 0, 8)
+    assert allocate(False, 0, 1.0e-5, 10, 0, 8).sweeps == 0
