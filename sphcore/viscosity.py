@@ -42,8 +42,7 @@ class ImplicitViscosity(NamedTuple):
     Every run has one, ``active`` or not (explicit viscosity: the scheme does not take
     the term implicitly, or another limit than the viscous one sets dt). A runtime switch
     rather than None keeps both in one compiled variant of the pair loops: None would
-    compile the whole rate pass twice per scheme (the study channel's cold compile: 70.8 s
-    that way, 55.1 s with the switch)."""
+    compile the whole rate pass twice per scheme (docs/decisions.md, D48)."""
 
     active: bool                     # this run takes the viscous term implicitly
     sweeps: int                      # Jacobi sweeps per step
