@@ -3,9 +3,10 @@
 
 Each fluid pair is evaluated once and updates both particles (i's own sum, j's share into
 a per-thread slice of ``lists.scatter``, so the loop is parallel over tasks of particles
-with no write races); the terms are antisymmetric (acceleration, drift) or symmetric (density rate) in i
-and j, so linear momentum is conserved to round-off between real particles. The pairs that
-update i only (solid particles, mirror images across walls) are in the side lists.
+with no write races); the terms are antisymmetric (acceleration, drift) or symmetric
+(density rate) in i and j, so linear momentum is conserved to round-off between real
+particles. The pairs that update i only (solid particles, mirror images across walls) are
+in the side lists.
 
 The rates are taken at the predicted state of :class:`sphcore.state.Particles`
 (``velocity_predicted``, ``density_predicted``), which holds the solid particles' boundary
