@@ -87,11 +87,15 @@ def _fluid_pair_sums(particles, me, thread, scratch, fluid, domain, lists, conti
                      stress, xsph_eps, transport_coef, implicit):
     """Sums (ax, ay, drho, drift x, drift y) of i over its fluid pairs j > i; j's shares go
     to this thread's slice of ``scratch``, the scatter buffer (passed in: see state.py).
-    With implicit viscosity (``implicit``, a :class:`sphcore.viscosity.ImplicitViscosity`,
-    active) each pair's c_ij = minus its viscous weight [1/s] is stored there."""
+    Each pair's c_ij = minus its viscous weight [1/s] is stored for the implicit viscous
+    solve (``implicit``, a :class:`sphcore.viscosity.ImplicitViscosity`): in i's row when
+    it is active, in this thread's row otherwise."""
     pos, vel, rho = particles.position, particles.velocity_predicted, particles.density_predicted
     prs, nbr = particles.pressure_terms, lists.pairs
     ax = ay = rate = sx = sy = 0.0
+    # an inactive solve's coefficients go to this thread's row, unread: a test in the pair
+    # loop instead keeps LLVM from optimising the loop as well (D65)
+    row = me.index if implicit.active else thread
     for k in range(lists.pair_count[me.index]):
         j = nbr[me.index, k]
         dx = min_image(me.x - pos[j, 0], domain.lx, domain.periodic_x)
@@ -100,8 +104,7 @@ def _fluid_pair_sums(particles, me, thread, scratch, fluid, domain, lists, conti
         vij = me.v - vel[j, 1]
         fx, fy, w, gx, gy, _, _, visc = pair_momentum(me, particles, j, dx, dy, uij, vij, fluid,
                                                       stress)
-        if implicit.active:
-            implicit.pair_coefficient[me.index, k] = -visc
+        implicit.pair_coefficient[row, k] = -visc
         ax += fx
         ay += fy
         scratch[thread, j, 0] -= fx

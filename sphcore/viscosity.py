@@ -28,7 +28,7 @@ import math
 from typing import NamedTuple
 
 import numpy as np
-from numba import get_thread_id, njit, prange
+from numba import config, get_thread_id, njit, prange
 
 from .boundaries import extrapolation_ratio
 from .jitcache import compiled_only
@@ -47,7 +47,9 @@ class ImplicitViscosity(NamedTuple):
     active: bool                     # this run takes the viscous term implicitly
     sweeps: int                      # Jacobi sweeps per step
     half_dt: float                   # dt / 2 [s]
-    pair_coefficient: np.ndarray     # (n_fluid, width) c_ij [1/s] of the fluid rows of lists.pairs
+    # (n_fluid, width) c_ij [1/s] of the fluid rows of lists.pairs; inactive: (threads,
+    # width), a row per Numba thread that the rate pass writes and nothing reads
+    pair_coefficient: np.ndarray
     side_coefficient: np.ndarray     # (n_fluid, width) c_ij [1/s] of lists.side
     diagonal: np.ndarray             # (n_fluid,) D_i = sum_j c_ij [1/s]
     correction: np.ndarray           # (n_fluid, 2) e [m/s], the current iterate
@@ -60,17 +62,20 @@ class ImplicitViscosity(NamedTuple):
 def allocate(active, sweeps, dt, n_fluid, n_solid, width):
     """Zeroed :class:`ImplicitViscosity` for ``sweeps`` Jacobi sweeps at time step dt [s]
     for n_fluid fluid and n_solid solid particles and lists of ``width``; an inactive one
-    holds 1-row arrays that nothing writes. An active solve needs at least one sweep: the
-    last one applies the correction."""
+    holds 1-row arrays that nothing reads, and a row per Numba thread of pair coefficients,
+    which the rate pass writes either way (:func:`sphcore.rates._fluid_pair_sums`). An
+    active solve needs at least one sweep: the last one applies the correction."""
     if active and int(sweeps) < 1:
         raise ValueError(f"implicit_viscosity.sweeps = {sweeps}: an active implicit viscous "
                          "solve takes at least 1 sweep")
+    pair_rows = n_fluid if active else config.NUMBA_NUM_THREADS
+    pair_coefficient = np.zeros((pair_rows, width))
     if not active:
         n_fluid = n_solid = width = 1
     n_solid = max(n_solid, 1)
     return ImplicitViscosity(
         active=bool(active), sweeps=int(sweeps), half_dt=float(0.5 * dt),
-        pair_coefficient=np.zeros((n_fluid, width)), side_coefficient=np.zeros((n_fluid, width)),
+        pair_coefficient=pair_coefficient, side_coefficient=np.zeros((n_fluid, width)),
         diagonal=np.zeros(n_fluid), correction=np.zeros((n_fluid, 2)),
         correction_next=np.zeros((n_fluid, 2)), right_side=np.zeros((n_fluid, 2)),
         solid_weight=np.zeros((n_solid, width)), solid_correction=np.zeros((n_solid, 2)))
