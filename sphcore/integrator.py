@@ -58,7 +58,8 @@ def _drift_predict(particles, n, dt, eos, domain, continuity_density):
     pressure; summation density is computed from the new positions instead)."""
     pos, vel, rho = particles.position, particles.velocity, particles.density
     acc, drift, vel_pred = particles.acceleration, particles.drift, particles.velocity_predicted
-    rho_pred, drho, prs = particles.density_predicted, particles.density_rate, particles.pressure_terms
+    rho_pred, drho, prs = (particles.density_predicted, particles.density_rate,
+                           particles.pressure_terms)
     acc_old, drho_old = particles.acceleration_old, particles.density_rate_old
     half_dt2 = 0.5 * dt * dt
     for i in prange(n):
