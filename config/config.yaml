@@ -18,6 +18,9 @@ sph:
   sort_by_cell: true             # fluid particles back in lattice order at each list rebuild
                                  # [switch]; see D27
   viscosity_softening: 0.01      # eta^2 / h^2 of the Morris viscous term [1], (0, 1]; D10
+  compiled_terms: used           # used: the pair loops compiled without the terms that are off;
+                                 # all: with them at zero strength (same results, one compiled
+                                 # variant for runs that switch terms) [-]; see D66
   density: continuity            # continuity (paper) | summation (rho = sum m W); see D11
   equation_of_state:
     gamma: 7.0                   # Tait exponent [1], >= 1
@@ -227,9 +230,10 @@ fem:
   refinement: 2.0                # element-size ratio between levels [1], > 1
   accept_rel_error: 1.0e-3       # workflow level: the coarsest with k and profiles within
                                  # this of the reference [1], (0, 1)
-  navier_stokes:                 # the steady Navier-Stokes check (Picard iteration)
+  navier_stokes:                 # the steady Navier-Stokes check (fixed-point on the Stokes
+                                 # operator, then Newton; see D66)
     picard_tolerance: 1.0e-10    # relative velocity change at convergence [1], (0, 1)
-    max_iterations: 50           # most Picard iterations [iterations], >= 1
+    max_iterations: 50           # most iterations [iterations], >= 1
   square_array:                  # porosity sweep against Sangani & Acrivos (1982), Table 1
     level: 2                     # ladder level of each point [-], 0 (coarsest) to levels - 1
     solid_fractions: [0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6]   # solid area fractions [1],

@@ -32,12 +32,18 @@ def level_sizes(mesh_cfg, levels, refinement):
     return out
 
 
-def solve_level(cell, sizes, mesh_cfg, fluid, body_force, order=2, navier_stokes=None,
-                msh_path=None):
-    """Mesh and solve one level; returns (measures dict, StokesSolution)."""
+def mesh_level(cell, sizes, mesh_cfg, order=2, msh_path=None):
+    """(gmsh mesh, scikit-fem mesh) of one level (:func:`femref.mesh.mesh_cell`)."""
     mesh = mesh_cell(cell, sizes["size"], sizes["surface_size"], mesh_cfg["surface_distance"],
                      sizes["corner_size"], order=order, msh_path=msh_path)
-    sk = mesh.to_skfem()
+    return mesh, mesh.to_skfem()
+
+
+def solve_level(cell, sizes, mesh_cfg, fluid, body_force, order=2, navier_stokes=None,
+                msh_path=None, meshed=None):
+    """Mesh and solve one level; returns (measures dict, StokesSolution). ``meshed``: the
+    level's :func:`mesh_level`, when several body forces are solved on one mesh."""
+    mesh, sk = meshed or mesh_level(cell, sizes, mesh_cfg, order, msh_path)
     sol = solve_stokes(sk, cell.lx, cell.ly, fluid["kinematic_viscosity"], body_force)
     measures = cell_measures(sol, cell)
     measures.update(size=sizes["size"], surface_size=sizes["surface_size"],

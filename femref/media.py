@@ -11,7 +11,7 @@ Geometries are what the mesher consumes (``PeriodicCell``: circles, or an image'
 rectangles); lengths in m, k in m^2, times in s.
 """
 
-from .cells import richardson, solve_level
+from .cells import mesh_level, richardson, solve_level
 
 # each raster of the ladder has twice the pixels across of the one before
 RASTER_REFINEMENT = 2.0
@@ -106,19 +106,21 @@ def shape_ladder(geometry, fem_cfg, fluid, order, levels=3, spacing=None, log=No
 def navier_stokes_ratios(geometry, fem_cfg, fluid, order, body_forces, navier_stokes,
                          spacing=None, log=None):
     """k with inertia over k of Stokes on one mesh (media.fem's, capped by the pixel
-    ``spacing``), at each body force [N/kg]: [{body_force, k_ratio, picard_iterations,
-    wall_s}]. The ratio is a property of the flow, not of the mesh, to the mesh's accuracy,
+    ``spacing``), at each body force [N/kg]: [{body_force, k_ratio, picard_iterations (the
+    Navier-Stokes solve's iterations), wall_s}]. The ratio is a property of the flow, not of the mesh, to the mesh's accuracy,
     so it carries over to the extrapolated Stokes k."""
     sizes = medium_mesh_sizes(fem_cfg, spacing)
+    meshed = mesh_level(geometry, sizes, fem_cfg, order)
     out = []
-    for b in body_forces:
+    for i, b in enumerate(body_forces):
         m, _ = solve_level(geometry, sizes, fem_cfg, fluid, b, order,
-                           navier_stokes=navier_stokes)
+                           navier_stokes=navier_stokes, meshed=meshed)
         ratio = m["k_navier_stokes"] / m["k_darcy"]
+        # the one mesh's time is the first force's
+        wall_s = m["wall_s"] + m["navier_stokes_s"] - (m["mesh_s"] if i > 0 else 0.0)
         out.append({"body_force": float(b), "k_ratio": ratio, "dofs": m["dofs"],
-                    "picard_iterations": m["picard_iterations"],
-                    "wall_s": m["wall_s"] + m["navier_stokes_s"]})
+                    "picard_iterations": m["picard_iterations"], "wall_s": wall_s})
         if log:
-            log.info("%s: b = %g N/kg: k_NS / k_Stokes = %.6f (%d Picard iterations, %d DOFs)",
+            log.info("%s: b = %g N/kg: k_NS / k_Stokes = %.6f (%d iterations, %d DOFs)",
                      geometry.name, b, ratio, m["picard_iterations"], m["dofs"])
     return out

@@ -38,37 +38,57 @@ log = logging.getLogger(__name__)
 RESIDUAL_TOLERANCE = 1.0e-10
 
 
-def solve_sparse(K, f):
-    """x with K x = f for the reduced (square, sparse) Stokes matrix K; returns (x, method).
+class SparseSolver:
+    """Solves K x = f for the reduced (square, sparse) Stokes matrix K, factorized once;
+    ``method`` names the factorization in use.
 
     The Stokes matrix is symmetric and indefinite (a zero pressure block). SuperLU in its
     symmetric mode (a minimum-degree ordering of K + K^T, diagonal pivots) has half the fill
     of the COLAMD ordering with partial pivoting: the Berea model's 207k-DOF raster 2.5e7
     against 5.3e7 nonzeros in L + U, 2.0-2.6 s against 5.2-5.8 s, the same k to 9 digits.
     Diagonal pivots are not guaranteed for an indefinite matrix (a zero or tiny pivot would
-    show as a large residual), so the solve is checked, refined once, and redone with COLAMD
-    and partial pivoting when its residual stays above RESIDUAL_TOLERANCE or the
-    factorization fails. (With a pivot threshold of 0.01 instead of 0 the factorization
-    pivoted off the diagonal and lost the ordering: not done in 300 s for the same matrix.)
+    show as a large residual), so every solve is checked, refined once, and redone with
+    COLAMD and partial pivoting (kept for the later solves) when its residual stays above
+    RESIDUAL_TOLERANCE or the factorization fails. (With a pivot threshold of 0.01 instead
+    of 0 the factorization pivoted off the diagonal and lost the ordering: not done in 300 s
+    for the same matrix.)
     """
-    norm_f = float(np.linalg.norm(f))
-    if norm_f == 0.0:
-        return np.zeros_like(f), "zero"
-    try:
-        lu = splu(K, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
-                  options={"SymmetricMode": True})
-        x = lu.solve(f)
-        x += lu.solve(f - K @ x)               # one step of iterative refinement
-        relative = float(np.linalg.norm(K @ x - f)) / norm_f
+
+    def __init__(self, K):
+        self.K = K
+        try:
+            self.lu = splu(K, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
+                           options={"SymmetricMode": True})
+            self.method = "symmetric"
+        except RuntimeError as err:            # SuperLU: a zero pivot, "exactly singular"
+            self._partial_pivoting(str(err))
+
+    def _partial_pivoting(self, reason):
+        log.warning("symmetric-mode LU refused (%s): solving with COLAMD and partial "
+                    "pivoting", reason)
+        self.lu = splu(self.K, permc_spec="COLAMD")
+        self.method = "colamd"
+
+    def __call__(self, f):
+        norm_f = float(np.linalg.norm(f))
+        if norm_f == 0.0:
+            return np.zeros_like(f)
+        if self.method == "colamd":
+            return self.lu.solve(f)
+        x = self.lu.solve(f)
+        x += self.lu.solve(f - self.K @ x)       # one step of iterative refinement
+        relative = float(np.linalg.norm(self.K @ x - f)) / norm_f
         if np.isfinite(relative) and relative <= RESIDUAL_TOLERANCE:
-            return x, "symmetric"
-        reason = f"relative residual {relative:.3g}"
-    except RuntimeError as err:                # SuperLU: a zero pivot, "exactly singular"
-        reason = str(err)
-    log.warning("symmetric-mode LU refused (%s): solving with COLAMD and partial pivoting",
-                reason)
-    x = splu(K, permc_spec="COLAMD").solve(f)
-    return x, "colamd"
+            return x
+        self._partial_pivoting(f"relative residual {relative:.3g}")
+        return self.lu.solve(f)
+
+
+def solve_sparse(K, f):
+    """(x, method) with K x = f, K factorized for this one solve (:class:`SparseSolver`)."""
+    solver = SparseSolver(K)
+    x = solver(f)
+    return x, solver.method
 
 
 @dataclass
@@ -86,7 +106,7 @@ class StokesSolution:
     ly: float
     dofs: int                    # unknowns of the reduced (periodic) system
     timings: dict = field(default_factory=dict)   # assembly_s, solve_s
-    iterations: int = 0          # Picard iterations (Navier-Stokes), 0 for Stokes
+    iterations: int = 0          # Navier-Stokes iterations (_navier_stokes), 0 for Stokes
     reaction_x: float = 0.0      # x-force of the walls on the fluid per unit depth [N/m / rho]
     scalable: bool = True        # Stokes with fixed walls: u is proportional to b
 
@@ -134,6 +154,19 @@ def _convection(u, v, w):
     return dot(mul(grad(u), w["w"]), v)
 
 
+@BilinearForm
+def _convection_transposed(u, v, w):
+    """(u . grad) w . v: the convection's other half in its linearisation about w."""
+    return dot(mul(grad(w["w"]), u), v)
+
+
+@LinearForm
+def _convection_load(v, w):
+    """(w . grad) w . v: the convection term at the velocity w, i.e. _convection applied
+    to w itself."""
+    return dot(mul(grad(w["w"]), w["w"]), v)
+
+
 @LinearForm
 def _body_force_x(v, w):
     return v[0]
@@ -144,13 +177,62 @@ def _velocity_x(w):
     return w["u"][0]
 
 
+# the frozen-operator iteration's largest accepted ratio of successive changes; above it
+# (a flow whose inertia is not small) the solve goes on with Newton iterations
+FROZEN_CONTRACTION = 0.5
+
+
+def _navier_stokes(basis_u, viscosity, body_force, P, f_u, solve, frozen, tol, max_iterations):
+    """Steady Navier-Stokes DOFs: (full, residual, linear solver, iterations).
+
+    First a fixed-point iteration on the Stokes operator, factorized once, with the
+    convection c(u_k, u_k) = (u_k . grad) u_k on the right side: every iteration is a pair
+    of triangular solves, and it converges at a rate of about the Reynolds number. Where
+    successive changes shrink by less than FROZEN_CONTRACTION it goes on with Newton
+    iterations (the convection linearised about the last velocity, a factorization each),
+    which converge quadratically. Both end once the relative velocity change is below
+    ``tol``; the residual is that of the Navier-Stokes equations at the result (its wall
+    rows are the walls' reaction). ``solve(nu, b, convection, load)`` and ``frozen(nu, b)``
+    are :func:`solve_stokes`'s linear solves."""
+    n_u = basis_u.N
+    K, solver, solve_with = frozen(viscosity, body_force)
+    zero = np.zeros(n_u)
+    full = solve_with(zero)
+    previous = np.inf
+    newton = False
+    change = np.inf
+    method = solver.method
+    for iteration in range(1, max_iterations + 1):
+        w = basis_u.interpolate(full[:n_u])
+        if newton:
+            # c(u, u) ~ c(w, u) + c(u, w) - c(w, w) about the last velocity w
+            jacobian = asm(_convection, basis_u, w=w) + asm(_convection_transposed, basis_u,
+                                                            w=w)
+            new, _, method = solve(viscosity, body_force, jacobian,
+                                   -asm(_convection_load, basis_u, w=w))
+        else:
+            new = solve_with(asm(_convection_load, basis_u, w=w))
+        change = np.linalg.norm(new[:n_u] - full[:n_u]) / max(np.linalg.norm(new[:n_u]), 1e-300)
+        full = new
+        if change < tol:
+            load = asm(_convection_load, basis_u, w=basis_u.interpolate(full[:n_u]))
+            rhs = np.concatenate([body_force * f_u - load, np.zeros(full.size - n_u)])
+            residual = P.T @ (K @ full) - P.T @ rhs
+            return full, residual, method, iteration
+        newton = newton or change > FROZEN_CONTRACTION * previous
+        previous = change
+    raise RuntimeError(f"Navier-Stokes iteration did not converge in {max_iterations} "
+                       f"iterations (last relative change {change:.3g})")
+
+
 def solve_stokes(mesh, lx, ly, viscosity, body_force, navier_stokes=False, tol_picard=1e-10,
                  max_picard=50, periodic_y=True, wall_speed=None):
     """Solve the periodic cell; ``mesh`` is a scikit-fem mesh of the fluid [m].
 
     For Stokes the unit problem is solved and scaled to (viscosity, body_force); with
-    ``navier_stokes`` Picard iterations on the convection term run at the physical values
-    until the relative velocity change is below tol_picard. ``periodic_y = False`` makes
+    ``navier_stokes`` the steady Navier-Stokes problem is solved at the physical values by
+    :func:`_navier_stokes` until the relative velocity change is below tol_picard, in at
+    most max_picard iterations. ``periodic_y = False`` makes
     y = 0 and y = ly walls (a channel); ``wall_speed(x, y)`` [m/s] then prescribes u_x on
     the walls (a moving plate), and the problem is solved at the physical values.
     """
@@ -180,10 +262,11 @@ def solve_stokes(mesh, lx, ly, viscosity, body_force, navier_stokes=False, tol_p
         prescribed[red_u[x_wall]] = wall_speed(*basis_u.doflocs[:, x_wall])
     assembly_s = time.perf_counter() - t0
 
-    def solve(nu, b, convection=None):
+    def solve(nu, b, convection=None, load=None):
         K = bmat([[nu * A if convection is None else nu * A + convection, -B.T],
                   [-B, None]], "csc")
-        rhs = np.concatenate([b * f_u, np.zeros(basis_p.N)])
+        rhs = np.concatenate([b * f_u if load is None else b * f_u - load,
+                              np.zeros(basis_p.N)])
         Kr = (P.T @ K @ P).tocsc()
         fr = P.T @ rhs
         x = prescribed.copy()
@@ -193,23 +276,27 @@ def solve_stokes(mesh, lx, ly, viscosity, body_force, navier_stokes=False, tol_p
         residual = P.T @ (K @ full) - fr
         return full, residual, method
 
+    def frozen(nu, b):
+        """solve_with(load) -> full DOFs of the Stokes operator at (nu, b), factorized once,
+        with the momentum equation's right side less ``load`` (full velocity DOFs)."""
+        K = bmat([[nu * A, -B.T], [-B, None]], "csc")
+        Kr = (P.T @ K @ P).tocsc()
+        solver = SparseSolver(Kr[free][:, free])
+        coupling = Kr[free][:, fixed]
+
+        def solve_with(load):
+            fr = P.T @ np.concatenate([b * f_u - load, np.zeros(basis_p.N)])
+            x = prescribed.copy()
+            x[free] = solver(fr[free] - coupling @ x[fixed])
+            return P @ x
+        return K, solver, solve_with
+
     t1 = time.perf_counter()
     iterations = 0
     scale_u = scale_p = 1.0
     if navier_stokes:
-        full, residual, method = solve(viscosity, body_force)
-        for iterations in range(1, max_picard + 1):
-            w = basis_u.interpolate(full[:basis_u.N])
-            N = asm(_convection, basis_u, w=w)
-            new, residual, method = solve(viscosity, body_force, N)
-            change = np.linalg.norm(new[:basis_u.N] - full[:basis_u.N]) / max(
-                np.linalg.norm(new[:basis_u.N]), 1e-300)
-            full = new
-            if change < tol_picard:
-                break
-        else:
-            raise RuntimeError(f"Picard iteration did not converge in {max_picard} "
-                               f"iterations (last relative change {change:.3g})")
+        full, residual, method, iterations = _navier_stokes(
+            basis_u, viscosity, body_force, P, f_u, solve, frozen, tol_picard, max_picard)
     elif wall_speed is None:
         full, residual, method = solve(1.0, 1.0)   # unit problem, scaled below
         scale_u, scale_p = body_force / viscosity, body_force

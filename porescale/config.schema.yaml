@@ -305,15 +305,15 @@ properties:
       accept_rel_error: {$ref: "#/$defs/fraction", default: 1.0e-3, unit: "1",
                          description: "the coarsest level with k within this of the extrapolated k and profiles within it of the finest is used"}
       navier_stokes:
-        description: "the steady Navier-Stokes check at the chosen level (Picard iteration)"
+        description: "the steady Navier-Stokes check at the chosen level (fixed-point iteration on the Stokes operator, then Newton)"
         type: object
         additionalProperties: false
         required: [picard_tolerance, max_iterations]
         properties:
           picard_tolerance: {$ref: "#/$defs/fraction", default: 1.0e-10, unit: "1",
-                             description: "relative velocity change between Picard iterations at convergence"}
+                             description: "relative velocity change between iterations at convergence"}
           max_iterations: {type: integer, minimum: 1, default: 50, unit: "iterations",
-                           description: "most Picard iterations"}
+                           description: "most iterations"}
       square_array:
         description: "porosity sweep of square arrays of cylinders against Sangani & Acrivos (1982), Table 1"
         type: object

@@ -157,6 +157,8 @@ def apply_sweep_value(parameter, value, scheme, end_time, reynolds_force):
         disorder = value
     elif parameter in SWITCHES:
         setattr(scheme, parameter, bool(value))
+        # every switched run of a scene kind shares one compiled variant (the JIT job's)
+        scheme.compiled_terms = "all"
     elif parameter == "long_run":
         end_time = end_time * value
     elif parameter not in ("time_step_factor", "mach"):

@@ -28,6 +28,8 @@ $defs:
                      description: "put the fluid particles back in lattice order at each list rebuild (memory locality)"}
       viscosity_softening: {type: number, exclusiveMinimum: 0, maximum: 1.0, default: 0.01,
                             unit: "1", description: "eta^2 / h^2 of the Morris viscous term"}
+      compiled_terms: {enum: [used, all], default: used, unit: "-",
+                       description: "the optional terms the pair loops are compiled with: used (the terms that are off compiled out) or all (the terms that are off at zero strength, the same results: runs that switch terms on and off then share one compiled variant)"}
       density: {enum: [continuity, summation], default: continuity, unit: "-",
                 description: "density from the continuity equation or by summation rho = sum m W"}
       equation_of_state:
@@ -149,7 +151,8 @@ $defs:
   sph:
     allOf:
       - {$ref: "#/$defs/sph_overrides"}
-      - required: [smoothing_length_ratio, skin_ratio, sort_by_cell, viscosity_softening, density,
+      - required: [smoothing_length_ratio, skin_ratio, sort_by_cell, viscosity_softening,
+                   compiled_terms, density,
                    equation_of_state, artificial_stress, xsph, implicit_viscosity, transport_velocity,
                    wall_repulsion, no_slip, time_step, guard]
         properties:

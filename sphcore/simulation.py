@@ -92,6 +92,7 @@ class Scheme:
     skin_ratio: float                       # Verlet-list skin / h
     sort_by_cell: bool
     viscosity_softening: float              # eta^2 / h^2
+    compiled_terms: str                     # used | all
     density: str                            # continuity | summation
     equation_of_state_gamma: float
     equation_of_state_sound_speed: object   # [m/s], or "auto"
@@ -305,7 +306,8 @@ def implicit_viscosity_used(scheme, dt, limits):
 
 def scheme_terms(scene, scheme, sound_speed, p0, implicit):
     """The :class:`Terms` of a scheme on a scene: each optional term's parameters, None
-    where it is off (Numba then compiles the pair loops without it); ``implicit`` is the
+    where it is off (Numba then compiles the pair loops without it), or with
+    ``compiled_terms`` = all its parameters at zero strength; ``implicit`` is the
     run's :class:`sphcore.viscosity.ImplicitViscosity`, active or not.
 
     The transport velocity's coefficient is (dt_a / 2) p_b with dt_a = C h / (c_s + V) [s]
@@ -325,12 +327,20 @@ def scheme_terms(scene, scheme, sound_speed, p0, implicit):
     transport = float(0.5 * drift_time * scheme.transport_velocity_background_pressure
                       * scheme.rest_density * sound_speed**2)
     walls = MirrorWalls(float(scene.u_wall_bottom), float(scene.u_wall_top))
+    # a term that is off: compiled out (None), or in at zero strength, whose contributions
+    # are exact zeros, so that the results are the same to the last bit
+    if scheme.compiled_terms == "all":
+        off_stress = stress._replace(eps2=0.0)     # and R_i = 0: the EOS's eps1 is 0 when off
+        off_xsph, off_transport = 0.0, 0.0
+        off_repulsion = repulsion._replace(strength=0.0)
+    else:
+        off_stress = off_xsph = off_transport = off_repulsion = None
     return Terms(
         continuity=None if scheme.density == "summation" else True,
-        artificial_stress=stress if scheme.artificial_stress else None,
-        xsph=float(scheme.xsph_eps) if scheme.xsph else None,
-        wall_repulsion=repulsion if scheme.wall_repulsion else None,
-        transport_velocity=transport if scheme.transport_velocity else None,
+        artificial_stress=stress if scheme.artificial_stress else off_stress,
+        xsph=float(scheme.xsph_eps) if scheme.xsph else off_xsph,
+        wall_repulsion=repulsion if scheme.wall_repulsion else off_repulsion,
+        transport_velocity=transport if scheme.transport_velocity else off_transport,
         mirror_walls=walls if (scene.wall_bottom or scene.wall_top) else None,
         solid_particles=True if scene.n_solid > 0 else None,
         surface_no_slip=surface_no_slip(scene, scheme),

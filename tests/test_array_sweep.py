@@ -48,7 +48,7 @@ def test_a_sweep_fraction_outside_the_fem_sweep_is_a_config_error(config):
 def test_inertia_lowers_the_fem_permeability_of_a_dilute_array(config):
     # Navier-Stokes against Stokes at the cells' body force, on the coarsest level (863
     # DOFs), measured: drag 24.844 against Sangani & Acrivos' 24.83, inertia -2.12% at a pore
-    # Reynolds number of 5.75 (12 Picard iterations), peak speed 1.92 x u_intrinsic
+    # Reynolds number of 5.75, peak speed 1.92 x u_intrinsic
     from femref.cells import square_array_sweep
 
     fem = config["fem"]

@@ -162,6 +162,24 @@ def test_navier_stokes_close_to_stokes_at_low_reynolds(cylinder_solution):
         ns.scaled(0.4)
 
 
+def test_navier_stokes_fixed_point_and_newton_reach_the_same_solution(cylinder_solution,
+                                                                      monkeypatch):
+    # the fixed-point iteration on the factorized Stokes operator alone, and Newton's
+    # iterations after its first two steps, converge to the same discrete solution; Newton
+    # in fewer iterations (each a factorization), the fixed point in cheap triangular solves
+    cell, mesh, sol = cylinder_solution
+    sk = mesh.to_skfem()
+    runs = {}
+    for name, contraction in (("fixed_point", np.inf), ("newton", 0.0)):
+        monkeypatch.setattr(stokes, "FROZEN_CONTRACTION", contraction)
+        runs[name] = solve_stokes(sk, L, L, NU, 0.2, navier_stokes=True)
+    assert superficial_velocity(runs["fixed_point"]) == pytest.approx(
+        superficial_velocity(runs["newton"]), rel=1e-9)
+    assert runs["newton"].iterations < runs["fixed_point"].iterations
+    assert runs["newton"].reaction_x == pytest.approx(runs["fixed_point"].reaction_x,
+                                                      rel=1e-9)
+
+
 def test_sangani_acrivos_point():
     # c = 0.2: F/(mu U) = 51.53 (Sangani & Acrivos 1982, Table 1); coarse mesh, 0.2%
     from porescale.geometry import cylinder_for_solid_fraction

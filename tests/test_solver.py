@@ -588,3 +588,34 @@ def test_solid_particles_beside_walls_are_refused(config):
     with pytest.raises(ValueError, match="solid particles in a scene with walls are not "
                                          "allowed"):
         Solver(scene, _scheme(config), Control(stop="steps", steps=1, sample_interval=1e-3))
+
+
+def test_terms_compiled_in_at_zero_strength_run_to_the_same_bits(config):
+    # sph.compiled_terms = all puts the terms that are off into the pair loops at zero
+    # strength, so that the stability sweeps' switched runs share one compiled variant
+    # (D66); their contributions are exact zeros, so a run must be the same to the last bit
+    # as one with those terms compiled out: on the cylinder cell (solid particles, side
+    # lists, the repulsion from solids) with every optional term off, from disorder
+    from sphcore.porous import porous_cell
+    from porescale.geometry import cylinder_cell
+
+    off = dict(artificial_stress=False, xsph=False, wall_repulsion=False,
+               transport_velocity=False)
+    finals = []
+    for compiled in ("used", "all"):
+        scene = porous_cell(cylinder_cell(0.5e-3), 16, 0.2, 1e-6, 1.1)
+        rng = np.random.default_rng(3)
+        scene.positions[:] = np.mod(
+            scene.positions + rng.uniform(-0.1, 0.1, scene.positions.shape) * scene.spacing,
+            [scene.lx, scene.ly])
+        solver = Solver(scene, study_scheme(config, compiled_terms=compiled, **off),
+                        Control(stop="steps", steps=60, sample_interval=1e-3))
+        if compiled == "all":
+            t = solver.terms
+            assert t.artificial_stress.eps2 == 0.0 and t.xsph == 0.0
+            assert t.wall_repulsion.strength == 0.0 and t.transport_velocity == 0.0
+        result = solver.run()
+        finals.append((result.positions, result.velocities))
+    assert np.array_equal(finals[0][0], finals[1][0])
+    assert np.array_equal(finals[0][1], finals[1][1])
+    assert np.abs(finals[0][1]).max() > 0.0

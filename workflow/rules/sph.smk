@@ -24,9 +24,22 @@ rule sph_jit:
         runtime=10,
     params:
         # the variants the study's jobs run, the longest compile first: the study scheme in
-        # the cells and media, every scheme in the channels (validation); the stability
-        # sweeps' switched terms compile in their own jobs
+        # the cells and media, every scheme in the channels (validation), and the one
+        # variant per scene kind that the stability sweeps' switched terms share (all terms
+        # compiled in, those off at zero strength: porescale.stability.apply_sweep_value)
         schemes=[(f"{STUDY_SCHEME}_cell", sph_scheme(STUDY_SCHEME), "cell")]
+        + [
+            (
+                f"{STUDY_SCHEME}_cell_switched",
+                {**sph_scheme(STUDY_SCHEME), "compiled_terms": "all"},
+                "cell",
+            ),
+            (
+                f"{STUDY_SCHEME}_channel_switched",
+                {**sph_scheme(STUDY_SCHEME, "channel"), "compiled_terms": "all"},
+                "channel",
+            ),
+        ]
         + [
             (f"{name}_channel", sph_scheme(name, "channel"), "channel")
             for name in SCHEMES

@@ -29,7 +29,7 @@ write_vtu(sol, tmp_vtu)
 os.replace(tmp_vtu, smk.output.vtu)
 k_ns_diff = (measures["k_navier_stokes"] - measures["k_darcy"]) / measures["k_darcy"]
 log.info("%s: chosen level %d (%d DOFs): k = %.8g m^2, extrapolated %.8g m^2 (order %.2f); "
-         "Navier-Stokes k = %.8g m^2 (%+.3f%%, Re = %.3g, %d Picard iterations)", cell.name,
+         "Navier-Stokes k = %.8g m^2 (%+.3f%%, Re = %.3g, %d iterations)", cell.name,
          chosen, measures["dofs"], measures["k_darcy"], summary["k_extrapolated"],
          summary["observed_order"], measures["k_navier_stokes"], 100 * k_ns_diff,
          measures["reynolds"], measures["picard_iterations"])
