@@ -90,8 +90,12 @@ def surface_distance(geometry, spacing, refine=8, reach=None):
                        -limit, limit)
     fine = spacing / refine
     fx, fy = nx * refine, ny * refine
-    X, Y = np.meshgrid((np.arange(fx) + 0.5) * fine, (np.arange(fy) + 0.5) * fine)
-    solid = np.asarray(geometry.solid_mask(X, Y), dtype=bool)
+    # a row and a column of sample coordinates, broadcast by solid_mask: an image's mask
+    # is then an indexing of its pixels, not a pixel lookup per sample
+    x = ((np.arange(fx) + 0.5) * fine)[np.newaxis, :]
+    y = ((np.arange(fy) + 0.5) * fine)[:, np.newaxis]
+    solid = np.ascontiguousarray(np.broadcast_to(geometry.solid_mask(x, y), (fy, fx)),
+                                 dtype=bool)
     if reach is None:
         py, px = fy, fx
         padded = np.tile(solid, (3, 3))
