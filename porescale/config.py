@@ -26,6 +26,8 @@ SOLVER_SCHEMA_PATH = Path(importlib.util.find_spec("sphcore").origin).with_name(
     "parameters.schema.yaml")
 # the run_control keys of the steady test (a run's stop, and a stability run's verdict)
 STEADY_KEYS = ("steady_tolerance", "steady_consecutive", "steady_window")
+# the optional terms a stability sweep switches on or off (0 off, 1 on)
+SWITCHED_TERMS = ("artificial_stress", "xsph", "wall_repulsion", "transport_velocity")
 
 
 class ConfigError(ValueError):

@@ -30,10 +30,9 @@ from sphcore.simulation import (Control, NotSteady, Scheme, SimulationDiverged, 
                                 choose_sound_speed, choose_time_step,
                                 implicit_viscosity_used)
 
-from .config import STEADY_KEYS
+from .config import STEADY_KEYS, SWITCHED_TERMS
 
-
-SWITCHES = ("artificial_stress", "xsph", "wall_repulsion", "transport_velocity")
+SWITCHES = SWITCHED_TERMS
 
 
 def describe(entry, error_name="error"):

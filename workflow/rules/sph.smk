@@ -24,26 +24,12 @@ rule sph_jit:
         runtime=10,
     params:
         # the variants the study's jobs run, the longest compile first: the study scheme in
-        # the cells and media, every scheme in the channels (validation)
+        # the cells and media, every scheme in the channels (validation); the one variant
+        # the stability sweeps' switched terms share compiles in rule stability_switched_jit
         schemes=[(f"{STUDY_SCHEME}_cell", sph_scheme(STUDY_SCHEME), "cell")]
         + [
             (f"{name}_channel", sph_scheme(name, "channel"), "channel")
             for name in SCHEMES
-        ],
-        # then, once those are cached, the one variant per scene kind that the stability
-        # sweeps' switched terms share (every term compiled in, those off at zero strength:
-        # porescale.stability.apply_sweep_value); it reuses most of their functions
-        switched_schemes=[
-            (
-                f"{STUDY_SCHEME}_cell_switched",
-                {**sph_scheme(STUDY_SCHEME), "compiled_terms": "all"},
-                "cell",
-            ),
-            (
-                f"{STUDY_SCHEME}_channel_switched",
-                {**sph_scheme(STUDY_SCHEME, "channel"), "compiled_terms": "all"},
-                "channel",
-            ),
         ],
         fluid=config["fluid"],
         code=SPH_CORE,

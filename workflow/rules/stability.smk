@@ -9,12 +9,65 @@ STAB = config["stability"]
 # limit sets dt (the channel at 80 across, a square-array cell) is its own job
 CHANNEL_SWEEPS = list(STAB["sweeps"]) + ["viscous_check"]
 CYLINDER_SWEEPS = list(STAB["cylinder"]["sweeps"]) + ["viscous_check"]
+# the sweeps that switch a term run one compiled variant per scene kind, every term in and
+# those off at zero strength (porescale.stability.apply_sweep_value)
+from porescale.config import SWITCHED_TERMS
+
+
+def switched_jit(kind):
+    """The input of a sweep job: its kind's switched-term variant, for the switched sweeps."""
+    return lambda w: (
+        [f"results/stability/{kind}_switched_jit.json"]
+        if w.parameter in SWITCHED_TERMS
+        else []
+    )
+
+
+rule stability_switched_jit:
+    # one compile per scene kind, on one thread beside the other one-thread jobs: side by
+    # side, the switched sweeps would each compile it; after the study's variants are
+    # cached, it compiles only what the switched terms add
+    input:
+        script=workflow.source_path("../scripts/sph_jit.py"),
+        jit=SPH_JIT,
+    output:
+        "results/stability/{kind}_switched_jit.json",
+    log:
+        "results/logs/stability/{kind}_switched_jit.log",
+    benchmark:
+        "results/benchmarks/stability/{kind}_switched_jit.tsv"
+    wildcard_constraints:
+        kind="channel|cylinder",
+    conda:
+        "../envs/study.yaml"
+    threads: 1
+    resources:
+        mem_mb=1500,
+        runtime=10,
+    params:
+        schemes=lambda w: [
+            (
+                f"{STUDY_SCHEME}_{w.kind}_switched",
+                {
+                    **sph_scheme(
+                        STUDY_SCHEME, "channel" if w.kind == "channel" else "cell"
+                    ),
+                    "compiled_terms": "all",
+                },
+                "channel" if w.kind == "channel" else "cell",
+            )
+        ],
+        fluid=config["fluid"],
+        code=SPH_CORE,
+    script:
+        "../scripts/sph_jit.py"
 
 
 rule stability_channel_sweep:
     input:
         script=workflow.source_path("../scripts/stability_channel.py"),
         jit=SPH_JIT,
+        switched_jit=switched_jit("channel"),
     output:
         "results/stability/channel/{parameter}.json",
     log:
@@ -98,6 +151,7 @@ rule stability_cell_sweep:
     input:
         script=workflow.source_path("../scripts/stability_cell.py"),
         jit=SPH_JIT,
+        switched_jit=switched_jit("cylinder"),
         # the sweeps compare with the cylinder cell's FEM; the viscous check's cell is a
         # point of the FEM's square-array sweep
         fem=lambda w: (

@@ -1,6 +1,6 @@
 """Snakemake job: compile (or load from the on-disk cache) the SPH kernels of every scheme
-and scene kind the study runs, the variants side by side on the job's threads (the study's,
-then the stability sweeps' switched-term variants), and record how long it took."""
+and scene kind the study runs, the variants side by side on the job's threads, and record
+how long it took."""
 
 from porescale import io, jobs
 from sphcore.simulation import Scheme, jit_warmup, jit_warmup_side_by_side
@@ -8,16 +8,9 @@ from sphcore.simulation import Scheme, jit_warmup, jit_warmup_side_by_side
 smk = snakemake  # noqa: F821
 log = jobs.setup_logging(smk.log[0])
 threads = jobs.set_threads(smk.threads)
-waves = [{name: (Scheme.from_config(smk.params.fluid, sph), kind) for name, sph, kind in wave}
-         for wave in (smk.params.schemes, smk.params.switched_schemes)]
-# the second wave after the first: side by side, both would compile the functions they share
-wall = 0.0
-seconds = {}
-for wave in waves:
-    wave_wall, wave_seconds = jit_warmup_side_by_side(wave, processes=threads)
-    wall += wave_wall
-    seconds.update(wave_seconds)
-variants = {name: variant for wave in waves for name, variant in wave.items()}
+variants = {name: (Scheme.from_config(smk.params.fluid, sph), kind)
+            for name, sph, kind in smk.params.schemes}
+wall, seconds = jit_warmup_side_by_side(variants, processes=threads)
 for name, spent in seconds.items():
     log.info("%s: JIT compile / cache load %.2f s in its process", name, spent)
 again = sum(jit_warmup(scheme, scenes=(kind,)) for scheme, kind in variants.values())
