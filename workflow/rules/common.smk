@@ -3,7 +3,7 @@ import sys
 from pathlib import Path
 
 from porescale import params as job_params
-from porescale.config import STEADY_KEYS
+from porescale.config import STEADY_KEYS, SWITCHED_TERMS
 
 # Validate the configuration once, before any job is scheduled.
 study_config.validate(config)

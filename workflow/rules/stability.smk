@@ -9,18 +9,6 @@ STAB = config["stability"]
 # limit sets dt (the channel at 80 across, a square-array cell) is its own job
 CHANNEL_SWEEPS = list(STAB["sweeps"]) + ["viscous_check"]
 CYLINDER_SWEEPS = list(STAB["cylinder"]["sweeps"]) + ["viscous_check"]
-# the sweeps that switch a term run one compiled variant per scene kind, every term in and
-# those off at zero strength (porescale.stability.apply_sweep_value)
-from porescale.config import SWITCHED_TERMS
-
-
-def switched_jit(kind):
-    """The input of a sweep job: its kind's switched-term variant, for the switched sweeps."""
-    return lambda w: (
-        [f"results/stability/{kind}_switched_jit.json"]
-        if w.parameter in SWITCHED_TERMS
-        else []
-    )
 
 
 rule stability_switched_jit:
@@ -67,7 +55,13 @@ rule stability_channel_sweep:
     input:
         script=workflow.source_path("../scripts/stability_channel.py"),
         jit=SPH_JIT,
-        switched_jit=switched_jit("channel"),
+        # the sweeps that switch a term share one compiled variant (rule
+        # stability_switched_jit: every term in, those off at zero strength)
+        switched_jit=lambda w: (
+            ["results/stability/channel_switched_jit.json"]
+            if w.parameter in SWITCHED_TERMS
+            else []
+        ),
     output:
         "results/stability/channel/{parameter}.json",
     log:
@@ -151,7 +145,13 @@ rule stability_cell_sweep:
     input:
         script=workflow.source_path("../scripts/stability_cell.py"),
         jit=SPH_JIT,
-        switched_jit=switched_jit("cylinder"),
+        # the sweeps that switch a term share one compiled variant (rule
+        # stability_switched_jit: every term in, those off at zero strength)
+        switched_jit=lambda w: (
+            ["results/stability/cylinder_switched_jit.json"]
+            if w.parameter in SWITCHED_TERMS
+            else []
+        ),
         # the sweeps compare with the cylinder cell's FEM; the viscous check's cell is a
         # point of the FEM's square-array sweep
         fem=lambda w: (
