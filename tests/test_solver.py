@@ -6,7 +6,7 @@ from porescale import validation
 from sphcore import neighbours, scenes
 from sphcore.boundaries import ghost_velocity, lennard_jones
 from sphcore.neighbours import IMAGE_BOTTOM, IMAGE_TOP, image_y
-from sphcore.simulation import Control, SimulationDiverged, Solver, jit_warmup
+from sphcore.simulation import Control, Scheme, SimulationDiverged, Solver, jit_warmup
 from sphcore.steady import SteadyDetector, fit_relaxation
 from porescale.config import deep_merge, scheme as scheme_config
 from conftest import rates, study_scheme
@@ -594,22 +594,19 @@ def test_terms_compiled_in_at_zero_strength_run_to_the_same_bits(config):
     # sph.compiled_terms = all puts the terms that are off into the pair loops at zero
     # strength, so that the stability sweeps' switched runs share one compiled variant
     # (D66); their contributions are exact zeros, so a run must be the same to the last bit
-    # as one with those terms compiled out: on the cylinder cell (solid particles, side
-    # lists, the repulsion from solids) with every optional term off, from disorder
-    from sphcore.porous import porous_cell
-    from porescale.geometry import cylinder_cell
-
-    off = dict(artificial_stress=False, xsph=False, wall_repulsion=False,
-               transport_velocity=False)
+    # as one with those terms compiled out: the study scheme's channel, which runs with all
+    # four off (the mirror images' side lists, the walls' repulsion), from disorder
+    channel = scheme_config(config, config["study_scheme"], "channel")
+    off = ("artificial_stress", "xsph", "wall_repulsion", "transport_velocity")
+    assert not any(channel[term]["enabled"] for term in off)
     finals = []
     for compiled in ("used", "all"):
-        scene = porous_cell(cylinder_cell(0.5e-3), 16, 0.2, 1e-6, 1.1)
+        scene = scenes.poiseuille_channel(16, 1e-3, 0.02, 1e-6)
         rng = np.random.default_rng(3)
-        scene.positions[:] = np.mod(
-            scene.positions + rng.uniform(-0.1, 0.1, scene.positions.shape) * scene.spacing,
-            [scene.lx, scene.ly])
-        solver = Solver(scene, study_scheme(config, compiled_terms=compiled, **off),
-                        Control(stop="steps", steps=60, sample_interval=1e-3))
+        scene.positions[:] += rng.uniform(-0.05, 0.05, scene.positions.shape) * scene.spacing
+        scene.positions[:, 0] %= scene.lx
+        scheme = Scheme.from_config(config["fluid"], {**channel, "compiled_terms": compiled})
+        solver = Solver(scene, scheme, Control(stop="steps", steps=100, sample_interval=1e-3))
         if compiled == "all":
             t = solver.terms
             assert t.artificial_stress.eps2 == 0.0 and t.xsph == 0.0
