@@ -328,7 +328,7 @@ def scheme_terms(scene, scheme, sound_speed, p0, implicit):
                       * scheme.rest_density * sound_speed**2)
     walls = MirrorWalls(float(scene.u_wall_bottom), float(scene.u_wall_top))
     # a term that is off: compiled out (None), or in at zero strength, whose contributions
-    # are exact zeros, so that the results are the same to the last bit
+    # are exact zeros, so that the results are the same to round-off
     if scheme.compiled_terms == "all":
         off_stress = stress._replace(eps2=0.0)     # and R_i = 0: the EOS's eps1 is 0 when off
         off_xsph, off_transport = 0.0, 0.0

@@ -590,12 +590,15 @@ def test_solid_particles_beside_walls_are_refused(config):
         Solver(scene, _scheme(config), Control(stop="steps", steps=1, sample_interval=1e-3))
 
 
-def test_terms_compiled_in_at_zero_strength_run_to_the_same_bits(config):
+def test_terms_compiled_in_at_zero_strength_run_as_compiled_out(config):
     # sph.compiled_terms = all puts the terms that are off into the pair loops at zero
     # strength, so that the stability sweeps' switched runs share one compiled variant
-    # (D66); their contributions are exact zeros, so a run must be the same to the last bit
-    # as one with those terms compiled out: the study scheme's channel, which runs with all
-    # four off (the mirror images' side lists, the walls' repulsion), from disorder
+    # (D66); their contributions are exact zeros, so a run must be the one with those terms
+    # compiled out to round-off (the two variants' code may fuse a multiply-add
+    # differently: measured 4e-16 of the velocities after 100 steps, where an XSPH of 1e-9
+    # instead of 0 moves the positions by 3e-12 of their largest): the study scheme's
+    # channel, which runs with all four off (the mirror images' side lists, the walls'
+    # repulsion), from disorder
     channel = scheme_config(config, config["study_scheme"], "channel")
     off = ("artificial_stress", "xsph", "wall_repulsion", "transport_velocity")
     assert not any(channel[term]["enabled"] for term in off)
@@ -613,6 +616,7 @@ def test_terms_compiled_in_at_zero_strength_run_to_the_same_bits(config):
             assert t.wall_repulsion.strength == 0.0 and t.transport_velocity == 0.0
         result = solver.run()
         finals.append((result.positions, result.velocities))
-    assert np.array_equal(finals[0][0], finals[1][0])
-    assert np.array_equal(finals[0][1], finals[1][1])
-    assert np.abs(finals[0][1]).max() > 0.0
+    (pos_used, vel_used), (pos_all, vel_all) = finals
+    assert np.abs(pos_all - pos_used).max() <= 1e-12 * np.abs(pos_used).max()
+    assert np.abs(vel_all - vel_used).max() <= 1e-12 * np.abs(vel_used).max()
+    assert np.abs(vel_used).max() > 0.0
