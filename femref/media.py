@@ -107,8 +107,8 @@ def navier_stokes_ratios(geometry, fem_cfg, fluid, order, body_forces, navier_st
                          spacing=None, log=None):
     """k with inertia over k of Stokes on one mesh (media.fem's, capped by the pixel
     ``spacing``), at each body force [N/kg]: [{body_force, k_ratio, picard_iterations (the
-    Navier-Stokes solve's iterations), wall_s}]. The ratio is a property of the flow, not of the mesh, to the mesh's accuracy,
-    so it carries over to the extrapolated Stokes k."""
+    Navier-Stokes solve's iterations), wall_s}]. The ratio is a property of the flow, not of
+    the mesh, to the mesh's accuracy, so it carries over to the extrapolated Stokes k."""
     sizes = medium_mesh_sizes(fem_cfg, spacing)
     meshed = mesh_level(geometry, sizes, fem_cfg, order)
     out = []

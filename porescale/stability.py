@@ -32,8 +32,6 @@ from sphcore.simulation import (Control, NotSteady, Scheme, SimulationDiverged, 
 
 from .config import STEADY_KEYS, SWITCHED_TERMS
 
-SWITCHES = SWITCHED_TERMS
-
 
 def describe(entry, error_name="error"):
     """One line on a stability entry: value, verdict and why, steps, error, density."""
@@ -154,16 +152,17 @@ def apply_sweep_value(parameter, value, scheme, end_time, reynolds_force):
         scheme.smoothing_length_ratio = value
     elif parameter == "disorder":
         disorder = value
-    elif parameter in SWITCHES:
+    elif parameter in SWITCHED_TERMS:
         setattr(scheme, parameter, bool(value))
-        # every switched run of a scene kind shares one compiled variant (the JIT job's)
+        # every switched run of a scene kind shares one compiled variant (rule
+        # stability_switched_jit compiles it)
         scheme.compiled_terms = "all"
     elif parameter == "long_run":
         end_time = end_time * value
     elif parameter not in ("time_step_factor", "mach"):
         raise ValueError(f"stability parameter {parameter!r} is not allowed; allowed: "
                          f"time_step_factor, mach, reynolds, h_over_dx, disorder, long_run, "
-                         f"{', '.join(SWITCHES)}")
+                         f"{', '.join(SWITCHED_TERMS)}")
     return body_force, disorder, end_time
 
 
