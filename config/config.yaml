@@ -20,7 +20,8 @@ sph:
   viscosity_softening: 0.01      # eta^2 / h^2 of the Morris viscous term [1], (0, 1]; D10
   compiled_terms: used           # used: the pair loops compiled without the terms that are off;
                                  # all: with them at zero strength (the same results to
-                                 # round-off, one compiled variant for runs that switch terms)
+                                 # round-off, one compiled variant for runs that switch terms;
+                                 # the stability sweeps that switch a term always take it)
                                  # [-]; see D66
   density: continuity            # continuity (paper) | summation (rho = sum m W); see D11
   equation_of_state:

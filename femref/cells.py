@@ -42,7 +42,8 @@ def mesh_level(cell, sizes, mesh_cfg, order=2, msh_path=None):
 def solve_level(cell, sizes, mesh_cfg, fluid, body_force, order=2, navier_stokes=None,
                 msh_path=None, meshed=None):
     """Mesh and solve one level; returns (measures dict, StokesSolution). ``meshed``: the
-    level's :func:`mesh_level`, when several body forces are solved on one mesh."""
+    level's :func:`mesh_level`, when several body forces are solved on one mesh (then
+    ``msh_path`` is not used: the mesh exists)."""
     mesh, sk = meshed or mesh_level(cell, sizes, mesh_cfg, order, msh_path)
     sol = solve_stokes(sk, cell.lx, cell.ly, fluid["kinematic_viscosity"], body_force)
     measures = cell_measures(sol, cell)

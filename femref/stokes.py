@@ -85,7 +85,10 @@ class SparseSolver:
 
 
 def solve_sparse(K, f):
-    """(x, method) with K x = f, K factorized for this one solve (:class:`SparseSolver`)."""
+    """(x, method) with K x = f, K factorized for this one solve (:class:`SparseSolver`);
+    method "zero" for f = 0, which needs no factorization."""
+    if float(np.linalg.norm(f)) == 0.0:
+        return np.zeros_like(f), "zero"
     solver = SparseSolver(K)
     x = solver(f)
     return x, solver.method
@@ -183,27 +186,29 @@ FROZEN_CONTRACTION = 0.5
 
 
 def _navier_stokes(basis_u, viscosity, body_force, P, f_u, solve, frozen, tol, max_iterations):
-    """Steady Navier-Stokes DOFs: (full, residual, linear solver, iterations).
+    """Steady Navier-Stokes DOFs at viscosity nu [m^2/s] and body force b [N/kg]: (full,
+    residual, linear solver, iterations).
 
     First a fixed-point iteration on the Stokes operator, factorized once, with the
-    convection c(u_k, u_k) = (u_k . grad) u_k on the right side: every iteration is a pair
-    of triangular solves, and it converges at a rate of about the Reynolds number. Where
-    successive changes shrink by less than FROZEN_CONTRACTION it goes on with Newton
-    iterations (the convection linearised about the last velocity, a factorization each),
-    which converge quadratically. Both end once the relative velocity change is below
-    ``tol``; the residual is that of the Navier-Stokes equations at the result (its wall
-    rows are the walls' reaction). ``solve(nu, b, convection, load)`` and ``frozen(nu, b)``
-    are :func:`solve_stokes`'s linear solves."""
-    n_u = basis_u.N
+    convection c(u_k, u_k) = (u_k . grad) u_k on the right side: every iteration is two
+    solves with the one factorization (one of them the refinement step), and it converges
+    at a rate of about the Reynolds number. Where successive changes shrink by less than
+    FROZEN_CONTRACTION it goes on with Newton iterations (the convection linearised about
+    the last velocity, a factorization each), which converge quadratically; a fixed-point
+    step that grew the change is dropped, so Newton starts from the better iterate. Both
+    end once the relative velocity change is below ``tol``; the residual is that of the
+    Navier-Stokes equations at the result (its wall rows are the walls' reaction).
+    ``solve(nu, b, convection, load)`` and ``frozen(nu, b)`` are :func:`solve_stokes`'s
+    linear solves; ``P`` its periodic prolongation, ``f_u`` the unit body-force vector."""
+    n_velocity = basis_u.N
     K, solver, solve_with = frozen(viscosity, body_force)
-    zero = np.zeros(n_u)
-    full = solve_with(zero)
+    full = solve_with(np.zeros(n_velocity))
     previous = np.inf
     newton = False
     change = np.inf
-    method = solver.method
+    method = None
     for iteration in range(1, max_iterations + 1):
-        w = basis_u.interpolate(full[:n_u])
+        w = basis_u.interpolate(full[:n_velocity])
         if newton:
             # c(u, u) ~ c(w, u) + c(u, w) - c(w, w) about the last velocity w
             jacobian = asm(_convection, basis_u, w=w) + asm(_convection_transposed, basis_u,
@@ -212,14 +217,19 @@ def _navier_stokes(basis_u, viscosity, body_force, P, f_u, solve, frozen, tol, m
                                    -asm(_convection_load, basis_u, w=w))
         else:
             new = solve_with(asm(_convection_load, basis_u, w=w))
-        change = np.linalg.norm(new[:n_u] - full[:n_u]) / max(np.linalg.norm(new[:n_u]), 1e-300)
-        full = new
+        change = np.linalg.norm(new[:n_velocity] - full[:n_velocity]) / max(
+            np.linalg.norm(new[:n_velocity]), 1e-300)
         if change < tol:
-            load = asm(_convection_load, basis_u, w=basis_u.interpolate(full[:n_u]))
-            rhs = np.concatenate([body_force * f_u - load, np.zeros(full.size - n_u)])
+            full = new
+            load = asm(_convection_load, basis_u, w=basis_u.interpolate(full[:n_velocity]))
+            rhs = np.concatenate([body_force * f_u - load, np.zeros(full.size - n_velocity)])
             residual = P.T @ (K @ full) - P.T @ rhs
-            return full, residual, method, iteration
-        newton = newton or change > FROZEN_CONTRACTION * previous
+            return full, residual, method or solver.method, iteration
+        if not newton and change > FROZEN_CONTRACTION * previous:
+            newton = True
+            if change > previous:      # the fixed point diverges: keep the last iterate
+                new = full
+        full = new
         previous = change
     raise RuntimeError(f"Navier-Stokes iteration did not converge in {max_iterations} "
                        f"iterations (last relative change {change:.3g})")

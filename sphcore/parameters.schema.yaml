@@ -29,7 +29,7 @@ $defs:
       viscosity_softening: {type: number, exclusiveMinimum: 0, maximum: 1.0, default: 0.01,
                             unit: "1", description: "eta^2 / h^2 of the Morris viscous term"}
       compiled_terms: {enum: [used, all], default: used, unit: "-",
-                       description: "the optional terms the pair loops are compiled with: used (the terms that are off compiled out) or all (the terms that are off at zero strength, the same results to round-off: runs that switch terms on and off then share one compiled variant)"}
+                       description: "the optional terms the pair loops are compiled with: used (the terms that are off compiled out) or all (the terms that are off at zero strength, the same results to round-off: runs that switch terms on and off then share one compiled variant; porescale's stability sweeps that switch a term always take it)"}
       density: {enum: [continuity, summation], default: continuity, unit: "-",
                 description: "density from the continuity equation or by summation rho = sum m W"}
       equation_of_state:

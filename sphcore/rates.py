@@ -234,9 +234,10 @@ def fluid_rates(particles, fluid, domain, lists, continuity, stress, xsph_eps, r
                 transport_coef, mirror_walls, implicit):
     """Fill acceleration [m/s^2], density_rate [kg/(m^3 s)] (continuity density only) and
     drift [m/s] (XSPH and transport velocity) of the fluid particles, from the predicted
-    state. The optional terms (fields of :class:`sphcore.state.Terms`) are None when off:
-    continuity, artificial stress, XSPH eps, wall repulsion, transport coefficient
-    (p_b dt_a / 2 [Pa s]) and mirror walls; with implicit viscosity (``implicit`` active)
+    state. The optional terms (fields of :class:`sphcore.state.Terms`) are None when off
+    (or at zero strength: ``compiled_terms``, simulation.scheme_terms): continuity,
+    artificial stress, XSPH eps, wall repulsion, transport coefficient (p_b dt_a / 2
+    [Pa s]) and mirror walls; with implicit viscosity (``implicit`` active)
     the pairs' viscous coefficients are stored for its solve.
 
     First pass: every fluid particle's pair sums, its own and its partners' shares, into

@@ -596,8 +596,9 @@ def jit_warmup(*schemes, scenes=("channel", "cell")):
     walls, no skeleton; "cell": periodic with solid particles); return seconds taken.
 
     The pair loops are compiled once per combination of switched-on terms and scene kind
-    (see ``rates.fluid_rates``), so a job passes the scheme and scene kind it runs: then
-    the run's wall time holds no compilation.
+    (see ``rates.fluid_rates``; with ``compiled_terms`` = all, once per scene kind), so a
+    job passes the scheme and scene kind it runs: then the run's wall time holds no
+    compilation.
     """
     makers = {"channel": lambda: poiseuille_channel(12, 1.0e-3, 0.02, 1.0e-6),
               "cell": lambda: porous_cell(cylinder_cell(0.5e-3), 12, 0.2, 1.0e-6, 1.1)}

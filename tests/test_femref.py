@@ -97,6 +97,29 @@ def test_solve_falls_back_to_the_pivoted_lu(monkeypatch, caplog, failure):
     assert np.linalg.norm(K @ x - f) < 1e-10 * np.linalg.norm(f)
 
 
+def test_a_solver_that_fell_back_keeps_the_pivoted_lu(monkeypatch, caplog):
+    # the Navier-Stokes fixed point solves many right sides with one factorization: once
+    # a symmetric-mode solve leaves a large residual, the later solves use COLAMD too
+    K, f = _cell_system()
+    real = stokes.splu
+
+    def symmetric_bad(A, **kwargs):
+        lu = real(A, **kwargs)
+        if kwargs.get("options", {}).get("SymmetricMode"):
+            return type("Bad", (), {"solve": lambda self, b: 1.01 * lu.solve(b)})()
+        return lu
+
+    monkeypatch.setattr(stokes, "splu", symmetric_bad)
+    solver = stokes.SparseSolver(K)
+    assert solver.method == "symmetric"
+    with caplog.at_level("WARNING", logger="femref.stokes"):
+        for rhs in (f, 2.0 * f):
+            x = solver(rhs)
+            assert np.linalg.norm(K @ x - rhs) < 1e-10 * np.linalg.norm(rhs)
+    assert solver.method == "colamd"
+    assert caplog.text.count("COLAMD") == 1
+
+
 def test_periodic_dof_map_pairs_opposite_sides(cylinder_solution):
     _, _, sol = cylinder_solution
     basis = sol.basis_u
@@ -164,8 +187,10 @@ def test_navier_stokes_close_to_stokes_at_low_reynolds(cylinder_solution):
 
 def test_navier_stokes_fixed_point_and_newton_reach_the_same_solution(cylinder_solution,
                                                                       monkeypatch):
-    # the fixed-point iteration on the factorized Stokes operator alone, and Newton's
-    # iterations after its first two steps, converge to the same discrete solution; Newton
+    # the fixed-point iteration on the factorized Stokes operator alone (a contraction
+    # bound of inf), and Newton's iterations after its first two steps (a bound of 0: the
+    # first step compares with inf, 0 x inf is NaN, so it cannot switch before the
+    # second), converge to the same discrete solution; Newton
     # in fewer iterations (each a factorization), the fixed point in cheap triangular solves
     cell, mesh, sol = cylinder_solution
     sk = mesh.to_skfem()
