@@ -84,16 +84,6 @@ class SparseSolver:
         return self.lu.solve(f)
 
 
-def solve_sparse(K, f):
-    """(x, method) with K x = f, K factorized for this one solve (:class:`SparseSolver`);
-    method "zero" for f = 0, which needs no factorization."""
-    if float(np.linalg.norm(f)) == 0.0:
-        return np.zeros_like(f), "zero"
-    solver = SparseSolver(K)
-    x = solver(f)
-    return x, solver.method
-
-
 @dataclass
 class StokesSolution:
     """A solved cell: bases, DOF vectors and what was measured (SI units)."""
@@ -185,7 +175,7 @@ def _velocity_x(w):
 FROZEN_CONTRACTION = 0.5
 
 
-def _navier_stokes(basis_u, viscosity, body_force, P, f_u, solve, frozen, tol, max_iterations):
+def _navier_stokes(basis_u, viscosity, body_force, P, f_u, solve, system, tol, max_iterations):
     """Steady Navier-Stokes DOFs at viscosity nu [m^2/s] and body force b [N/kg]: (full,
     residual, linear solver, iterations).
 
@@ -198,10 +188,10 @@ def _navier_stokes(basis_u, viscosity, body_force, P, f_u, solve, frozen, tol, m
     step that grew the change is dropped, so Newton starts from the better iterate. Both
     end once the relative velocity change is below ``tol``; the residual is that of the
     Navier-Stokes equations at the result (its wall rows are the walls' reaction).
-    ``solve(nu, b, convection, load)`` and ``frozen(nu, b)`` are :func:`solve_stokes`'s
+    ``solve(nu, b, convection, load)`` and ``system(nu, b)`` are :func:`solve_stokes`'s
     linear solves; ``P`` its periodic prolongation, ``f_u`` the unit body-force vector."""
     n_velocity = basis_u.N
-    K, solver, solve_with = frozen(viscosity, body_force)
+    K, solver, solve_with = system(viscosity, body_force)
     full = solve_with(np.zeros(n_velocity))
     previous = np.inf
     newton = False
@@ -272,24 +262,13 @@ def solve_stokes(mesh, lx, ly, viscosity, body_force, navier_stokes=False, tol_p
         prescribed[red_u[x_wall]] = wall_speed(*basis_u.doflocs[:, x_wall])
     assembly_s = time.perf_counter() - t0
 
-    def solve(nu, b, convection=None, load=None):
+    def system(nu, b, convection=None):
+        """(K, solver, solve_with): the full matrix at viscosity nu [m^2/s], with the
+        convection matrix if given, its reduced free block factorized once
+        (:class:`SparseSolver`), and solve_with(load) -> the full DOFs for the momentum
+        right side b f - load [N/kg] (load: full velocity DOFs)."""
         K = bmat([[nu * A if convection is None else nu * A + convection, -B.T],
                   [-B, None]], "csc")
-        rhs = np.concatenate([b * f_u if load is None else b * f_u - load,
-                              np.zeros(basis_p.N)])
-        Kr = (P.T @ K @ P).tocsc()
-        fr = P.T @ rhs
-        x = prescribed.copy()
-        x[free], method = solve_sparse(Kr[free][:, free],
-                                           fr[free] - Kr[free][:, fixed] @ x[fixed])
-        full = P @ x
-        residual = P.T @ (K @ full) - fr
-        return full, residual, method
-
-    def frozen(nu, b):
-        """solve_with(load) -> full DOFs of the Stokes operator at (nu, b), factorized once,
-        with the momentum equation's right side less ``load`` (full velocity DOFs)."""
-        K = bmat([[nu * A, -B.T], [-B, None]], "csc")
         Kr = (P.T @ K @ P).tocsc()
         solver = SparseSolver(Kr[free][:, free])
         coupling = Kr[free][:, fixed]
@@ -301,12 +280,21 @@ def solve_stokes(mesh, lx, ly, viscosity, body_force, navier_stokes=False, tol_p
             return P @ x
         return K, solver, solve_with
 
+    def solve(nu, b, convection=None, load=None):
+        """(full DOFs, residual, linear solver) of one :func:`system` and right side."""
+        K, solver, solve_with = system(nu, b, convection)
+        load = np.zeros(basis_u.N) if load is None else load
+        full = solve_with(load)
+        residual = P.T @ (K @ full) - P.T @ np.concatenate([b * f_u - load,
+                                                            np.zeros(basis_p.N)])
+        return full, residual, solver.method
+
     t1 = time.perf_counter()
     iterations = 0
     scale_u = scale_p = 1.0
     if navier_stokes:
         full, residual, method, iterations = _navier_stokes(
-            basis_u, viscosity, body_force, P, f_u, solve, frozen, tol_picard, max_picard)
+            basis_u, viscosity, body_force, P, f_u, solve, system, tol_picard, max_picard)
     elif wall_speed is None:
         full, residual, method = solve(1.0, 1.0)   # unit problem, scaled below
         scale_u, scale_p = body_force / viscosity, body_force

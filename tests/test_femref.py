@@ -5,7 +5,7 @@ from femref.cells import cell_measures, profiles, richardson
 from femref.mesh import mesh_cell, read_msh
 import femref.media
 import femref.stokes as stokes
-from femref.stokes import (periodic_map, solve_sparse, solve_stokes, superficial_velocity,
+from femref.stokes import (SparseSolver, periodic_map, solve_stokes, superficial_velocity,
                            velocity_on_points)
 from porescale.geometry import (Circle, GeometryError, PeriodicCell, Rectangle, cylinder_cell,
                                 square_cell)
@@ -47,17 +47,18 @@ def _cell_system():
     cell = cylinder_cell(0.564e-3, L)
     mesh = mesh_cell(cell, 1e-4, 2.5e-5, 1.5e-4).to_skfem()
     captured = {}
-    original = stokes.solve_sparse
 
-    def capture(K, f):
-        captured.update(K=K, f=f)
-        return original(K, f)
+    class Capture(SparseSolver):
+        def __call__(self, f):
+            captured.setdefault("K", self.K)
+            captured.setdefault("f", f)
+            return super().__call__(f)
 
-    stokes.solve_sparse = capture
+    stokes.SparseSolver = Capture
     try:
         solve_stokes(mesh, L, L, NU, 0.2)
     finally:
-        stokes.solve_sparse = original
+        stokes.SparseSolver = SparseSolver
     return captured["K"], captured["f"]
 
 
@@ -65,8 +66,9 @@ def test_symmetric_mode_solve_matches_the_pivoted_lu():
     from scipy.sparse.linalg import splu
 
     K, f = _cell_system()
-    x, method = solve_sparse(K, f)
-    assert method == "symmetric"
+    solver = SparseSolver(K)
+    x = solver(f)
+    assert solver.method == "symmetric"
     assert np.linalg.norm(K @ x - f) <= stokes.RESIDUAL_TOLERANCE * np.linalg.norm(f)
     reference = splu(K, permc_spec="COLAMD").solve(f)
     # the two agree to the conditioning of the saddle-point system (measured 1e-9 to 1e-7)
@@ -90,8 +92,9 @@ def test_solve_falls_back_to_the_pivoted_lu(monkeypatch, caplog, failure):
 
     monkeypatch.setattr(stokes, "splu", symmetric_fails)
     with caplog.at_level("WARNING", logger="femref.stokes"):
-        x, method = solve_sparse(K, f)
-    assert method == "colamd"
+        solver = SparseSolver(K)
+        x = solver(f)
+    assert solver.method == "colamd"
     assert "COLAMD" in caplog.text
     assert ("singular" if failure == "singular" else "relative residual") in caplog.text
     assert np.linalg.norm(K @ x - f) < 1e-10 * np.linalg.norm(f)
@@ -110,7 +113,7 @@ def test_a_solver_that_fell_back_keeps_the_pivoted_lu(monkeypatch, caplog):
         return lu
 
     monkeypatch.setattr(stokes, "splu", symmetric_bad)
-    solver = stokes.SparseSolver(K)
+    solver = SparseSolver(K)
     assert solver.method == "symmetric"
     with caplog.at_level("WARNING", logger="femref.stokes"):
         for rhs in (f, 2.0 * f):
